@@ -1,0 +1,27 @@
+find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+
+add_library(sphflume_core STATIC
+  src/cpu_backend.cpp
+  src/expression.cpp
+  src/gauges.cpp
+  src/generate.cpp
+  src/scene_reader.cpp
+  src/shapes.cpp
+  src/simulation.cpp)
+target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)
+set_target_properties(sphflume_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(sphflume_core PRIVATE -Wall -Wextra)
+if(SPHFLUME_NATIVE)
+  target_compile_options(sphflume_core PRIVATE -march=native)
+endif()
+
+if(SPHFLUME_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
+  add_subdirectory(cuda)
+else()
+  target_sources(sphflume_core PRIVATE src/no_cuda.cpp)
+endif()
+
+add_executable(sphflume cli/main.cpp)
+target_link_libraries(sphflume PRIVATE sphflume_core nlohmann_json::nlohmann_json)

@@ -1,0 +1,186 @@
+// sphflume: run or check a scene without ParaView.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "sphflume/generate.hpp"
+#include "sphflume/simulation.hpp"
+
+namespace {
+
+enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5 };
+
+const char* kUsageText =
+    "usage:\n"
+    "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR]\n"
+    "  sphflume check SCENE.json [--set key=value]...\n"
+    "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
+    "            4 run stopped as unstable (results so far are written), 5 output not writable\n";
+
+struct Args {
+  std::string command, scene, out;
+  std::vector<sph::Override> overrides;
+  sph::BackendChoice backend;
+};
+
+Args parseArgs(int argc, char** argv) {
+  Args a;
+  if (argc < 3) throw std::invalid_argument("missing command or scene");
+  a.command = argv[1];
+  a.scene = argv[2];
+  if (a.command != "run" && a.command != "check") throw std::invalid_argument("unknown command '" + a.command + "'");
+  for (int i = 3; i < argc; ++i) {
+    const std::string flag = argv[i];
+    if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+    const std::string value = argv[++i];
+    if (flag == "--set") {
+      a.overrides.push_back(sph::parseOverride(value));
+    } else if (flag == "--backend" && a.command == "run") {
+      a.backend.request = value;
+    } else if (flag == "--threads" && a.command == "run") {
+      a.backend.threads = std::stoi(value);
+    } else if (flag == "--out" && a.command == "run") {
+      a.out = value;
+    } else {
+      throw std::invalid_argument("unknown option '" + flag + "' for " + a.command);
+    }
+  }
+  return a;
+}
+
+const char* kernelName(sph::KernelKind k) { return k == sph::KernelKind::WendlandC2 ? "wendland" : "cubic"; }
+
+int check(const sph::Scene& sc) {
+  const sph::GeneratedScene g = sph::generateParticles(sc);
+  const auto& ps = g.particles;
+  const auto& k = g.constants;
+  const double dtSound = sc.physics.cfl * k.h / k.c0;
+  const double dtForce = sc.physics.cfl * std::sqrt(k.h / std::max(sc.physics.gravity, 1e-9));
+  const double dt = std::min(dtSound, dtForce);
+  // CPU backend arrays per particle: state and predicted state, rates, sort keys and scratch.
+  const double bytesPerParticle = 2 * (8 + 8 + 4) + 8 + 4 + 4 + 1 + 2 + 4 * 4 + 8;
+  std::cout << "scene " << sc.name << " (" << sc.sourcePath << ")\n"
+            << "  particles " << ps.size() << ": fluid " << ps.countOfType(sph::kParticleFluid) << ", fixed boundary "
+            << ps.countOfType(sph::kParticleFixed) << ", moving boundary " << ps.countOfType(sph::kParticleMoving) << "\n"
+            << "  dp " << sc.dp << " m, h " << k.h << " m (h/dp " << sc.physics.hOverDp << "), kernel " << kernelName(sc.physics.kernel)
+            << "\n  c0 " << k.c0 << " m/s (still-water depth " << k.depth << " m), B " << k.B << " Pa\n"
+            << "  time step about " << dt << " s at rest, so about " << std::ceil(sc.run.endTime / dt) << " steps to "
+            << sc.run.endTime << " s\n"
+            << "  memory about " << std::setprecision(3) << bytesPerParticle * double(ps.size()) / 1048576.0 << " MiB on the CPU\n"
+            << "  gauges " << sc.gauges.size() << ", probes " << sc.probes.size() << "\n";
+  return kOk;
+}
+
+void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const std::string& status, const std::string& error) {
+  const double particleSteps = double(sim.particleCount()) * double(sim.steps());
+  nlohmann::json s;
+  s["scene"] = sim.scene().name;
+  s["status"] = status;
+  if (!error.empty()) s["error"] = error;
+  s["backend"] = sim.backend().name();
+  s["backend_reason"] = sim.backendReason();
+  s["device"] = sim.backend().device();
+  s["dimension"] = 2;
+  s["precision"] = "float32";
+  s["kernel"] = kernelName(sim.scene().physics.kernel);
+  s["dp"] = sim.scene().dp;
+  s["h"] = sim.constants().h;
+  s["c0"] = sim.constants().c0;
+  s["particles"] = sim.particleCount();
+  s["fluid_particles"] = sim.fluidCount();
+  s["steps"] = sim.steps();
+  s["sim_time"] = sim.time();
+  s["wall_s"] = sim.wallSeconds();
+  s["particle_steps_per_s"] = sim.wallSeconds() > 0 ? particleSteps / sim.wallSeconds() : 0.0;
+  s["interactions_per_step"] = sim.interactionsPerStep();
+  s["mass_initial"] = sim.initialFluidMass();
+  s["mass_final"] = sim.fluidMass();
+  std::ofstream summary(dir / "summary.json");
+  summary << s.dump(2) << "\n";
+
+  std::ofstream csv(dir / "gauges.csv");
+  const sph::SampleTable& t = sim.samples();
+  for (size_t c = 0; c < t.columns.size(); ++c) csv << (c ? "," : "") << t.columns[c];
+  csv << "\n" << std::setprecision(9);
+  for (const auto& row : t.rows) {
+    for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
+    csv << "\n";
+  }
+  if (!summary || !csv) throw std::runtime_error("cannot write into " + dir.string());
+}
+
+int run(const Args& a, const sph::Scene& sc) {
+  const std::filesystem::path dir = a.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(a.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    std::cerr << "sphflume: cannot create output folder " << dir << ": " << ec.message() << "\n";
+    return kOutput;
+  }
+  std::unique_ptr<sph::Simulation> sim;
+  try {
+    sim = std::make_unique<sph::Simulation>(sc, a.backend);
+  } catch (const sph::SceneError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "sphflume: " << e.what() << "\n";
+    return kUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "sphflume: backend unavailable: " << e.what() << "\n";
+    return kBackend;
+  }
+  std::cerr << "sphflume: " << sim->particleCount() << " particles (" << sim->fluidCount() << " fluid), "
+            << sim->backendReason() << ", device " << sim->backend().device() << "\n";
+  const bool tty = isatty(STDERR_FILENO);
+  auto report = [&](const sph::Progress& p) {
+    const double eta = p.simTime > 0 ? p.wallSeconds * (p.endTime - p.simTime) / p.simTime : 0.0;
+    std::fprintf(stderr, "%st = %.4f / %.4f s, %ld steps, %.1f s elapsed, ETA %.0f s%s", tty ? "\r" : "", p.simTime, p.endTime,
+                 p.steps, p.wallSeconds, eta, tty ? "   " : "\n");
+  };
+  std::string status = "done", error;
+  int code = kOk;
+  try {
+    sim->advanceTo(sc.run.endTime, report);
+  } catch (const sph::RunError& e) {
+    status = "unstable";
+    error = e.what();
+    code = kUnstable;
+  }
+  if (tty) std::fputc('\n', stderr);
+  try {
+    writeOutputs(dir, *sim, status, error);
+  } catch (const std::exception& e) {
+    std::cerr << "sphflume: " << e.what() << "\n";
+    return kOutput;
+  }
+  if (code != kOk) std::cerr << "sphflume: " << error << "\nsphflume: results up to the stop are in " << dir.string() << "\n";
+  const double pps = sim->wallSeconds() > 0 ? double(sim->particleCount()) * sim->steps() / sim->wallSeconds() : 0.0;
+  std::cerr << "sphflume: " << sim->steps() << " steps to t = " << sim->time() << " s in " << sim->wallSeconds() << " s ("
+            << std::setprecision(3) << pps << " particle-steps/s); results in " << dir.string() << "\n";
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Args a;
+  try {
+    a = parseArgs(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "sphflume: " << e.what() << "\n" << kUsageText;
+    return kUsage;
+  }
+  try {
+    const sph::Scene sc = sph::readScene(a.scene, a.overrides);
+    return a.command == "check" ? check(sc) : run(a, sc);
+  } catch (const sph::SceneError& e) {
+    std::cerr << "sphflume: " << e.what() << "\n";
+    return kUsage;
+  }
+}

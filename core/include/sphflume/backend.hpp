@@ -1,0 +1,69 @@
+#pragma once
+// The seam between the integrator and the hardware: a backend owns the particle state
+// (on the CPU or on a GPU) and performs the two force evaluations of each time step.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cell_grid.hpp"
+#include "kernels.hpp"
+#include "particles.hpp"
+#include "physics.hpp"
+
+namespace sph {
+
+template <int D>
+struct BackendConfig {
+  PhysicsParams<D> physics;
+  KernelKind kernel;
+  bool deltaSph;
+  CellGrid<D> grid;
+  Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
+  float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)
+};
+
+// Rigid prescribed motion of one part: displacement from its pose at the start of the time
+// step and velocity at the new pose. Indexed by part id; zero for parts that do not move.
+template <int D>
+struct PartMotion {
+  Vec<D> delta;
+  Vec<D> vel;
+};
+
+// Why a run cannot continue.
+enum class Fault { None, NotFinite, LeftDomain, DensityOutOfRange };
+
+// What the first force evaluation of a step reports: the limits for the time step and the
+// first unhealthy particle, if any (by its original index).
+struct StepMaxima {
+  float maxAcc = 0.f;        // max |dv/dt| over fluid, gravity included
+  float maxViscTerm = 0.f;   // max |v_ij . r_ij / (r^2 + eta^2)|
+  float maxSpeed = 0.f;      // max |v| over all particles
+  Fault fault = Fault::None;
+  long faultParticle = -1;
+};
+
+template <int D>
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string name() const = 0;    // "cpu", "cuda"
+  virtual std::string device() const = 0;  // e.g. "2 threads" or the GPU's name
+
+  virtual void upload(const ParticleSet<D>& particles) = 0;
+  // Positions, velocities and densities in the order they were uploaded.
+  virtual void download(ParticleSet<D>& particles) = 0;
+
+  // Bins the particles into cells and evaluates the rates at the current state.
+  virtual StepMaxima beginStep() = 0;
+  // Predictor (moving parts to their t + dt/2 pose), second evaluation, corrector (to t + dt).
+  virtual void finishStep(float dt, const std::vector<PartMotion<D>>& toHalf, const std::vector<PartMotion<D>>& toEnd) = 0;
+
+  // Neighbour pairs (i, j != i, r_ij < 2h) the last evaluation visited, for the speed report.
+  virtual double lastInteractions() const = 0;
+};
+
+template <int D>
+std::unique_ptr<Backend<D>> makeCpuBackend(const BackendConfig<D>& config, int threads);
+
+}  // namespace sph

@@ -1,0 +1,55 @@
+#pragma once
+// Water level at a gauge and pressure at a probe, as plain functions on particle arrays so
+// the CLI, the ParaView filters and other codes' particles all use the same arithmetic.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "kernels.hpp"
+
+namespace sph {
+
+// A read-only view of 2-D particles (x-z plane), in any memory layout the caller has.
+struct ParticleView {
+  size_t count;
+  const float* x;  // stride apart
+  const float* z;
+  size_t stride;   // in floats, between consecutive particles' x (and z)
+  const float* density;
+  const float* pressure;      // may be null when only levels are needed
+  const uint8_t* isFluid;     // 1 fluid, 0 solid; null: all fluid
+  size_t typeStride;
+  float mass;                 // per particle (the volume is mass / density)
+};
+
+// Water level at x: scanning up the vertical line from zMin in steps of h/8, the
+// kernel-interpolated volume fraction c(z) = sum_j V_j W(|r - r_j|) of all particles
+// (fluid and solid) first rises to 1/2 (the bed, or water) and then first drops below 1/2
+// again: that height, linearly interpolated, is the level. Splashes and drops above the
+// first surface are ignored, a dry bed reads as the bed's top, water up to zMax reads zMax.
+// NaN when the line meets neither bed nor water.
+//
+// Pressure at (x, z): Shepard-normalised kernel interpolation over fluid particles,
+// sum P_j V_j W / sum V_j W. NaN when no fluid particle is within 2h.
+//
+// The index sorts the particles by x once, so many gauges and probes on one frame cost
+// O(N log N) plus their own neighbourhoods.
+class GaugeIndex {
+ public:
+  GaugeIndex(const ParticleView& particles, KernelKind kernel, double h);
+  double waterLevel(double x, double zMin, double zMax) const;
+  double probePressure(double x, double z) const;
+
+ private:
+  template <class Visit>
+  void forColumn(double x, Visit&& visit) const;
+  double kernelW(double r) const;
+
+  ParticleView p_;
+  KernelKind kernel_;
+  double h_;
+  std::vector<unsigned> byX_;
+  std::vector<float> sortedX_;
+};
+
+}  // namespace sph

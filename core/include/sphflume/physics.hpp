@@ -1,0 +1,124 @@
+#pragma once
+// The weakly compressible SPH equations (MISSION.md, seed typos corrected), each written
+// once for both backends. Pair terms use r_ij = r_i - r_j and grad_i W_ij = F(r) r_ij.
+#include <cmath>
+
+#include "hostdevice.hpp"
+#include "vec.hpp"
+
+namespace sph {
+
+constexpr int kParticleFluid = 0;
+constexpr int kParticleFixed = 1;
+constexpr int kParticleMoving = 2;
+
+// Constants of one run, precomputed so the inner loops only multiply.
+template <int D>
+struct PhysicsParams {
+  float rho0;
+  float B;           // Tait stiffness c0^2 rho0 / gamma
+  float c0;
+  float h;
+  float eta2;        // 0.01 h^2, keeps mu_ij finite
+  float mass;        // rho0 dp^D, the same for every particle
+  float alpha;       // artificial viscosity coefficient
+  float deltaHC0x2;  // 2 delta h c0 (delta-SPH prefactor); used only when delta-SPH is on
+  Vec<D> gravity;
+  Vec<D> hydroDensityGradient;  // -rho0 g / c0^2: linearised hydrostatic density change per metre
+};
+
+constexpr float kGamma = 7.f;
+
+// Tait equation of state P = B [(rho/rho0)^7 - 1].
+SPH_HD float pressureFromDensity(float rho, float rho0, float B) {
+  const float x = rho / rho0;
+  const float x2 = x * x;
+  const float x4 = x2 * x2;
+  return B * (x4 * x2 * x - 1.f);
+}
+
+// Its inverse, used to start from the hydrostatic profile (host only, double precision).
+inline double densityFromPressure(double p, double rho0, double B) {
+  return rho0 * std::pow(1.0 + p / B, 1.0 / double(kGamma));
+}
+
+// Per-particle quantity the momentum sum needs for every neighbour: P / rho^2.
+SPH_HD float pressureTerm(float rho, const float rho0, const float B) {
+  return pressureFromDensity(rho, rho0, B) / (rho * rho);
+}
+
+// What one particle gathers from its neighbours in one force evaluation.
+template <int D>
+struct Rates {
+  Vec<D> acc;
+  float drho;
+  float maxViscTerm;  // max_j |v_ij . r_ij / (r_ij^2 + eta^2)|, for the viscous time-step limit
+};
+
+template <int D>
+SPH_HD Rates<D> zeroRates() {
+  return {zeroVec<D>(), 0.f, 0.f};
+}
+
+// Monaghan artificial viscosity Pi_ij (zero for separating particles).
+template <int D>
+SPH_HD float artificialViscosity(const PhysicsParams<D>& p, float vr, float r2, float rhoMean) {
+  if (vr >= 0.f) return 0.f;
+  const float mu = p.h * vr / (r2 + p.eta2);
+  return -p.alpha * p.c0 * mu / rhoMean;
+}
+
+// Continuity + momentum contribution of neighbour j to fluid particle i.
+template <int D>
+SPH_HD void addFluidPair(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
+                         float rhoI, float rhoJ, float pTermI, float pTermJ, Rates<D>& out) {
+  const float vr = dot(vij, rij);
+  out.drho += p.mass * vr * F;
+  const float pi = artificialViscosity(p, vr, r2, 0.5f * (rhoI + rhoJ));
+  out.acc += (-p.mass * (pTermI + pTermJ + pi) * F) * rij;
+  const float visc = vr / (r2 + p.eta2);
+  const float absVisc = visc < 0.f ? -visc : visc;
+  out.maxViscTerm = out.maxViscTerm > absVisc ? out.maxViscTerm : absVisc;
+}
+
+// Delta-SPH density diffusion between two fluid particles (Molteni & Colagrossi 2009) with the
+// hydrostatic part removed (Fourtakas et al. 2019). The hydrostatic density difference
+// rho_j^H - rho_i^H = rho0 [(1 + rho0 g z_ij / B)^(1/7) - 1] is linearised to
+// rho0 g z_ij / c0^2: over |z_ij| <= 2h the neglected term is ~1e-6 of rho0.
+template <int D>
+SPH_HD float densityDiffusion(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, float rhoI,
+                              float rhoJ) {
+  const float hydro = dot(p.hydroDensityGradient, rij);  // rho_j^H - rho_i^H
+  const float psi = rhoJ - rhoI - hydro;
+  return -p.deltaHC0x2 * psi * F * r2 / (r2 + p.eta2) * (p.mass / rhoJ);
+}
+
+// Continuity contribution of fluid neighbour j to boundary particle i (dynamic boundary).
+template <int D>
+SPH_HD float boundaryDensityRate(const PhysicsParams<D>& p, const Vec<D>& rij, float F, const Vec<D>& vij) {
+  return p.mass * dot(vij, rij) * F;
+}
+
+// Predictor-corrector (Monaghan 1989): half step to the predicted state ...
+template <int D>
+SPH_HD void predictFluid(float dt, const Vec<D>& r, const Vec<D>& v, float rho, const Vec<D>& a, float drho,
+                         Vec<D>& rStar, Vec<D>& vStar, float& rhoStar) {
+  const float half = 0.5f * dt;
+  rStar = r + half * v;
+  vStar = v + half * a;
+  rhoStar = rho + half * drho;
+}
+
+// ... and the corrector: phi^{n+1/2} = phi^n + dt/2 * rate(*), phi^{n+1} = 2 phi^{n+1/2} - phi^n.
+template <int D>
+SPH_HD void correctFluid(float dt, Vec<D>& r, Vec<D>& v, float& rho, const Vec<D>& vStar, const Vec<D>& aStar,
+                         float drhoStar) {
+  r = r + dt * vStar;
+  v = v + dt * aStar;
+  rho = rho + dt * drhoStar;
+}
+
+// Boundary density never drops below rho0: a wall must not suck fluid into itself.
+SPH_HD float clampBoundaryDensity(float rho, float rho0) { return rho < rho0 ? rho0 : rho; }
+
+}  // namespace sph

@@ -1,0 +1,106 @@
+#pragma once
+// The scene model: everything a run needs, already validated. Built from JSON by readScene().
+#include <array>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "expression.hpp"
+#include "kernels.hpp"
+
+namespace sph {
+
+// A scene that cannot be run; the message names the field and the fix.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+using Point2 = std::array<double, 2>;  // (x, z), metres
+
+// A region of the x-z plane.
+struct Shape {
+  enum class Kind { Box, Polygon, Plate, Tank };
+  Kind kind = Kind::Box;
+  Point2 min{}, max{};          // Box; Tank (the inner, wetted box)
+  std::vector<Point2> polygon;  // Polygon
+  Point2 from{}, to{};          // Plate: centre line
+  double thickness = 0.0;       // Plate; Tank walls (set from h when not given)
+  bool contains(const Point2& p) const;
+  Point2 boundsMin() const;
+  Point2 boundsMax() const;
+};
+
+// Prescribed motion of a solid: displacement from its initial position as formulas of t.
+struct Motion {
+  Expression x, z;
+};
+
+struct FluidRegion {
+  std::string name;
+  Shape shape;
+};
+
+struct Solid {
+  std::string name;
+  Shape shape;
+  std::shared_ptr<const Motion> motion;  // null for a fixed solid
+};
+
+struct Gauge {
+  std::string name;
+  double x = 0.0;
+};
+
+struct Probe {
+  std::string name;
+  Point2 point{};
+};
+
+struct PhysicsSettings {
+  KernelKind kernel = KernelKind::WendlandC2;
+X
+  double c0 = 0.0;                     // explicit speed of sound, or 0 to use the coefficient
+  double c0Coefficient = 20.0;         // c0 = coefficient * sqrt(g * depth)
+  double alpha = 0.01;
+  bool deltaSph = true;
+  double deltaCoefficient = 0.1;
+  double cfl = 0.2;
+  double gravity = 9.81;  // acting along -z
+  double rho0 = 1000.0;
+};
+
+struct RunSettings {
+  double endTime = 1.0;
+  double outputInterval = 0.1;
+  double gaugeInterval = 0.01;
+};
+
+struct Scene {
+  std::string name;
+  std::string sourcePath;
+  double dp = 0.0;
+  Point2 domainMin{}, domainMax{};
+  std::vector<FluidRegion> fluids;
+  std::vector<Solid> solids;
+  std::vector<Gauge> gauges;
+  std::vector<Probe> probes;
+  PhysicsSettings physics;
+  RunSettings run;
+
+  double h() const { return physics.hOverDp * dp; }
+};
+
+// "a.b.0.c=value": the value is parsed as JSON when it is valid JSON, else taken as a string.
+struct Override {
+  std::string path;
+  std::string value;
+};
+Override parseOverride(const std::string& keyEqualsValue);
+
+// Reads, overrides and validates; throws SceneError with the field's path and the fix.
+Scene readScene(const std::string& path, const std::vector<Override>& overrides = {});
+Scene readSceneText(const std::string& jsonText, const std::vector<Override>& overrides = {},
+                    const std::string& sourceName = "<text>");
+
+}  // namespace sph

@@ -1,0 +1,88 @@
+#pragma once
+// A run of one scene: generation, the time loop with its variable time step, prescribed
+// motion, gauge sampling and the instability checks. The backend does the particle work.
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "backend.hpp"
+#include "generate.hpp"
+#include "scene.hpp"
+
+namespace sph {
+
+// The run cannot go on; what() names the cause, the particle, the time and what to change.
+struct RunError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Gauge levels (m) and probe pressures (Pa) sampled during the run.
+struct SampleTable {
+  std::vector<std::string> columns;  // "time", then gauges, then probes, by their scene names
+  std::vector<std::vector<double>> rows;
+};
+
+struct Progress {
+  double simTime, endTime, wallSeconds;
+  long steps;
+};
+
+struct BackendChoice {
+  std::string request = "auto";  // cpu | cuda | auto
+  int threads = 0;               // CPU threads; 0 = all
+};
+
+class Simulation {
+ public:
+  Simulation(const Scene& scene, const BackendChoice& choice);
+
+  const Scene& scene() const { return scene_; }
+  const RunConstants& constants() const { return constants_; }
+  const Backend<2>& backend() const { return *backend_; }
+  const std::string& backendReason() const { return backendReason_; }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double wallSeconds() const { return wall_; }
+  double interactionsPerStep() const { return interactions_; }
+  size_t particleCount() const { return particles_.size(); }
+  size_t fluidCount() const { return fluidCount_; }
+
+  // Advances to time t (landing on it exactly), sampling gauges on the way. Throws RunError
+  // when the run goes unstable; the samples taken so far stay available.
+  void advanceTo(double t, const std::function<void(const Progress&)>& progress = {});
+
+  // The particles at the current time, in generation order.
+  const ParticleSet<2>& particles();
+  const SampleTable& samples() const { return samples_; }
+  // Fluid mass inside the domain now (kg per metre of flume width in 2-D).
+  double fluidMass();
+  double initialFluidMass() const { return fluidCount_ * constants_.mass; }
+  // Pressure from the equation of state for each particle of particles().
+  std::vector<float> pressures();
+
+ private:
+  void sample();
+  std::vector<PartMotion<2>> motionBetween(double t0, double t1) const;
+  [[noreturn]] void fail(const StepMaxima& m);
+
+  Scene scene_;
+  RunConstants constants_;
+  ParticleSet<2> particles_;
+  bool particlesCurrent_ = true;
+  size_t fluidCount_ = 0;
+  BackendConfig<2> config_;
+  std::unique_ptr<Backend<2>> backend_;
+  std::string backendReason_;
+  double time_ = 0.0, wall_ = 0.0, interactions_ = 0.0, nextSample_ = 0.0;
+  long steps_ = 0;
+  SampleTable samples_;
+};
+
+// The backend factory: "cpu", "cuda" or "auto" (CUDA when a usable GPU is present).
+// reason says which one was picked and why.
+std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const BackendConfig<2>& config, std::string& reason);
+
+}  // namespace sph

@@ -1,0 +1,223 @@
+// Multi-threaded CPU backend. Each particle gathers from its neighbours (no write
+// conflicts, no atomics), with a static schedule: results are bit-identical for a fixed
+// thread count, and in fact for any thread count since no sum crosses threads.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sphflume/backend.hpp"
+#include "sphflume/cell_list.hpp"
+
+namespace sph {
+
+namespace {
+
+template <int D>
+class CpuBackend final : public Backend<D> {
+ public:
+  CpuBackend(const BackendConfig<D>& c, int threads) : cfg_(c), threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+
+  std::string name() const override { return "cpu"; }
+  std::string device() const override { return std::to_string(threads_) + " CPU thread" + (threads_ == 1 ? "" : "s"); }
+
+  void upload(const ParticleSet<D>& ps) override {
+    const size_t n = ps.size();
+    pos_ = ps.pos;
+    vel_ = ps.vel;
+    rho_ = ps.rho;
+    type_ = ps.type;
+    part_ = ps.part;
+    id_.resize(n);
+    std::iota(id_.begin(), id_.end(), 0u);
+    posStar_.resize(n);
+    velStar_.resize(n);
+    rhoStar_.resize(n);
+    acc_.resize(n);
+    drho_.resize(n);
+    pTerm_.resize(n);
+    interactions_.assign(n, 0u);
+  }
+
+  void download(ParticleSet<D>& ps) override {
+    for (size_t k = 0; k < pos_.size(); ++k) {
+      const unsigned orig = id_[k];
+      ps.pos[orig] = pos_[k];
+      ps.vel[orig] = vel_[k];
+      ps.rho[orig] = rho_[k];
+    }
+  }
+
+  StepMaxima beginStep() override {
+    StepMaxima m;
+    binAndSort(m);
+    if (m.fault != Fault::None) return m;
+    evaluate(pos_, vel_, rho_, m);
+    return m;
+  }
+
+  void finishStep(float dt, const std::vector<PartMotion<D>>& toHalf, const std::vector<PartMotion<D>>& toEnd) override {
+    const long n = long(pos_.size());
+    const float rho0 = cfg_.physics.rho0;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] == kParticleFluid) {
+        predictFluid(dt, pos_[i], vel_[i], rho_[i], acc_[i], drho_[i], posStar_[i], velStar_[i], rhoStar_[i]);
+      } else {
+        const PartMotion<D>& m = toHalf[part_[i]];
+        posStar_[i] = pos_[i] + m.delta;
+        velStar_[i] = m.vel;
+        rhoStar_[i] = clampBoundaryDensity(rho_[i] + 0.5f * dt * drho_[i], rho0);
+      }
+    }
+    StepMaxima unused;
+    evaluate(posStar_, velStar_, rhoStar_, unused);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] == kParticleFluid) {
+        correctFluid(dt, pos_[i], vel_[i], rho_[i], velStar_[i], acc_[i], drho_[i]);
+      } else {
+        const PartMotion<D>& m = toEnd[part_[i]];
+        pos_[i] = pos_[i] + m.delta;
+        vel_[i] = m.vel;
+        rho_[i] = clampBoundaryDensity(rho_[i] + dt * drho_[i], rho0);
+      }
+    }
+  }
+
+  double lastInteractions() const override {
+    return std::accumulate(interactions_.begin(), interactions_.end(), 0.0);
+  }
+
+ private:
+  // Counting sort by cell; flags non-finite positions and fluid outside the domain.
+  void binAndSort(StepMaxima& m) {
+    const size_t n = pos_.size();
+    for (size_t i = 0; i < n && m.fault == Fault::None; ++i) {
+      const Vec<D>& r = pos_[i];
+      bool finite = true, inside = true;
+      for (int d = 0; d < D; ++d) {
+        finite = finite && std::isfinite(r[d]) && std::isfinite(vel_[i][d]);
+        inside = inside && r[d] >= cfg_.domainMin[d] && r[d] <= cfg_.domainMax[d];
+      }
+      if (!finite || (!inside && type_[i] == kParticleFluid)) {
+        m.fault = finite ? Fault::LeftDomain : Fault::NotFinite;
+        m.faultParticle = long(id_[i]);
+      }
+    }
+    if (m.fault != Fault::None) return;
+    cells_.build(pos_.data(), n, cfg_.grid);
+    permute(pos_);
+    permute(vel_);
+    permute(rho_);
+    permute(type_);
+    permute(part_);
+    permute(id_);
+  }
+
+  template <class T>
+  void permute(std::vector<T>& a) {
+    std::vector<T> sorted(a.size());
+    for (size_t k = 0; k < a.size(); ++k) sorted[k] = a[cells_.order[k]];
+    a.swap(sorted);
+  }
+
+  void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
+    if (cfg_.kernel == KernelKind::WendlandC2) {
+      dispatchDelta<WendlandC2<D>>(r, v, rho, m);
+    } else {
+      dispatchDelta<CubicSpline<D>>(r, v, rho, m);
+    }
+  }
+  template <class K>
+  void dispatchDelta(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
+    if (cfg_.deltaSph) {
+      interact<K, true>(r, v, rho, m);
+    } else {
+      interact<K, false>(r, v, rho, m);
+    }
+  }
+
+  template <class K, bool Delta>
+  void interact(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
+    const PhysicsParams<D> p = cfg_.physics;
+    const K kernel = K::make(p.h);
+    const float support2 = 4.f * p.h * p.h;
+    const long n = long(r.size());
+    long densityFault = n;
+#pragma omp parallel num_threads(threads_)
+    {
+#pragma omp for schedule(static) reduction(min : densityFault)
+      for (long i = 0; i < n; ++i) {
+        pTerm_[i] = pressureTerm(rho[i], p.rho0, p.B);
+        if (!(rho[i] >= cfg_.rhoMin && rho[i] <= cfg_.rhoMax)) densityFault = std::min(densityFault, i);
+      }
+      float maxAcc = 0.f, maxVisc = 0.f, maxSpeed = 0.f;
+#pragma omp for schedule(static)
+      for (long i = 0; i < n; ++i) {
+        const Vec<D> ri = r[i], vi = v[i];
+        const float rhoI = rho[i];
+        Rates<D> out = zeroRates<D>();
+        unsigned count = 0;
+        const bool fluidI = type_[i] == kParticleFluid;
+        forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
+          const Vec<D> rij = ri - r[j];
+          const float r2 = dot(rij, rij);
+          if (r2 >= support2 || long(j) == i) return;
+          const bool fluidJ = type_[j] == kParticleFluid;
+          if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
+          ++count;
+          const float F = kernel.F(std::sqrt(r2));
+          const Vec<D> vij = vi - v[j];
+          if (!fluidI) {
+            out.drho += boundaryDensityRate(p, rij, F, vij);
+            return;
+          }
+          addFluidPair(p, rij, r2, F, vij, rhoI, rho[j], pTerm_[i], pTerm_[j], out);
+          if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rho[j]);
+        });
+        interactions_[i] = count;
+        drho_[i] = out.drho;
+        if (fluidI) {
+          acc_[i] = out.acc + p.gravity;
+          maxAcc = std::max(maxAcc, dot(acc_[i], acc_[i]));
+          maxVisc = std::max(maxVisc, out.maxViscTerm);
+        } else {
+          acc_[i] = zeroVec<D>();
+        }
+        maxSpeed = std::max(maxSpeed, dot(vi, vi));
+      }
+#pragma omp critical
+      {
+        m.maxAcc = std::max(m.maxAcc, std::sqrt(maxAcc));
+        m.maxViscTerm = std::max(m.maxViscTerm, maxVisc);
+        m.maxSpeed = std::max(m.maxSpeed, std::sqrt(maxSpeed));
+      }
+    }
+    if (densityFault < n && m.fault == Fault::None) {
+      m.fault = Fault::DensityOutOfRange;
+      m.faultParticle = long(id_[size_t(densityFault)]);
+    }
+  }
+
+  BackendConfig<D> cfg_;
+  int threads_;
+  std::vector<Vec<D>> pos_, vel_, posStar_, velStar_, acc_;
+  std::vector<float> rho_, rhoStar_, drho_, pTerm_;
+  std::vector<uint8_t> type_;
+  std::vector<uint16_t> part_;
+  std::vector<unsigned> id_, interactions_;
+  CellList<D> cells_;
+};
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<Backend<D>> makeCpuBackend(const BackendConfig<D>& config, int threads) {
+  return std::make_unique<CpuBackend<D>>(config, threads);
+}
+
+template std::unique_ptr<Backend<2>> makeCpuBackend<2>(const BackendConfig<2>&, int);
+
+}  // namespace sph

@@ -1,0 +1,76 @@
+#include "sphflume/gauges.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace sph {
+
+GaugeIndex::GaugeIndex(const ParticleView& particles, KernelKind kernel, double h) : p_(particles), kernel_(kernel), h_(h) {
+  byX_.resize(p_.count);
+  std::iota(byX_.begin(), byX_.end(), 0u);
+  std::sort(byX_.begin(), byX_.end(), [&](unsigned a, unsigned b) { return p_.x[a * p_.stride] < p_.x[b * p_.stride]; });
+  sortedX_.resize(p_.count);
+  for (size_t k = 0; k < p_.count; ++k) sortedX_[k] = p_.x[byX_[k] * p_.stride];
+}
+
+double GaugeIndex::kernelW(double r) const {
+  if (kernel_ == KernelKind::WendlandC2) return WendlandC2<2>::make(h_).W(float(r));
+  return CubicSpline<2>::make(h_).W(float(r));
+}
+
+template <class Visit>
+void GaugeIndex::forColumn(double x, Visit&& visit) const {
+  const float lo = float(x - 2.0 * h_), hi = float(x + 2.0 * h_);
+  auto first = std::lower_bound(sortedX_.begin(), sortedX_.end(), lo);
+  auto last = std::upper_bound(first, sortedX_.end(), hi);
+  for (auto it = first; it != last; ++it) visit(byX_[size_t(it - sortedX_.begin())]);
+}
+
+double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
+  struct Near {
+    float z, dx, volume;
+  };
+  std::vector<Near> near;
+  forColumn(x, [&](unsigned j) {
+    near.push_back({p_.z[j * p_.stride], float(p_.x[j * p_.stride] - x), p_.mass / p_.density[j]});
+  });
+  if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.z < b.z; });
+
+  const double step = h_ / 8.0, reach = 2.0 * h_;
+  size_t lo = 0;
+  bool inside = false;  // reached the bed or the water yet?
+  double prevZ = zMin, prevC = 0.0;
+  for (int k = 0;; ++k) {
+    const double z = std::min(zMin + k * step, zMax);
+    while (lo < near.size() && near[lo].z < z - reach) ++lo;
+    double c = 0.0;
+    for (size_t j = lo; j < near.size() && near[j].z <= z + reach; ++j)
+      c += near[j].volume * kernelW(std::hypot(double(near[j].dx), double(near[j].z) - z));
+    if (!inside) {
+      inside = c >= 0.5;
+    } else if (c < 0.5) {
+      return prevZ + (prevC - 0.5) / (prevC - c) * (z - prevZ);
+    }
+    if (z >= zMax) return inside ? zMax : std::numeric_limits<double>::quiet_NaN();
+    prevZ = z;
+    prevC = c;
+  }
+}
+
+double GaugeIndex::probePressure(double x, double z) const {
+  double num = 0.0, den = 0.0;
+  forColumn(x, [&](unsigned j) {
+    if (p_.isFluid && !p_.isFluid[j * p_.typeStride]) return;
+    const double w = kernelW(std::hypot(double(p_.x[j * p_.stride]) - x, double(p_.z[j * p_.stride]) - z));
+    if (w <= 0.0) return;
+    const double v = p_.mass / p_.density[j];
+    num += double(p_.pressure[j]) * v * w;
+    den += v * w;
+  });
+  return den > 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace sph

@@ -1,0 +1,104 @@
+#include "sphflume/generate.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "sphflume/physics.hpp"
+
+namespace sph {
+
+namespace {
+
+// Lattice nodes (i + 1/2) dp covering [lo, hi].
+struct LatticeRange {
+  long first, last;
+};
+LatticeRange latticeRange(double lo, double hi, double dp) {
+  return {long(std::floor(lo / dp - 0.5)) - 1, long(std::ceil(hi / dp - 0.5)) + 1};
+}
+double node(long i, double dp) { return (double(i) + 0.5) * dp; }
+
+// Highest fluid surface above each lattice column (top particle + dp/2).
+using ColumnTops = std::map<long, double>;
+
+double hydrostaticDensity(const ColumnTops& tops, long column, long reach, double z, const Scene& sc, double B) {
+  for (long d = 0; d <= reach; ++d) {
+    for (long c : {column - d, column + d}) {
+      auto it = tops.find(c);
+      if (it == tops.end()) continue;
+      const double p = sc.physics.rho0 * sc.physics.gravity * std::max(0.0, it->second - z);
+      return densityFromPressure(p, sc.physics.rho0, B);
+    }
+  }
+  return sc.physics.rho0;  // no water within kernel reach: this solid starts unloaded
+}
+
+}  // namespace
+
+GeneratedScene generateParticles(const Scene& sc) {
+  const double dp = sc.dp;
+  GeneratedScene out;
+  ParticleSet<2>& ps = out.particles;
+  for (const FluidRegion& f : sc.fluids) ps.partNames.push_back(f.name);
+  for (const Solid& s : sc.solids) ps.partNames.push_back(s.name);
+
+  Point2 lo = sc.domainMin, hi = sc.domainMax;
+  for (const Solid& s : sc.solids) {
+    const Point2 a = s.shape.boundsMin(), b = s.shape.boundsMax();
+    lo = {std::min(lo[0], a[0]), std::min(lo[1], a[1])};
+    hi = {std::max(hi[0], b[0]), std::max(hi[1], b[1])};
+  }
+  const LatticeRange rx = latticeRange(lo[0], hi[0], dp), rz = latticeRange(lo[1], hi[1], dp);
+
+  std::vector<long> columnOf;
+  ColumnTops tops, bottoms;
+  for (long i = rx.first; i <= rx.last; ++i) {
+    for (long k = rz.first; k <= rz.last; ++k) {
+      const Point2 p{node(i, dp), node(k, dp)};
+      int solid = -1;
+      for (size_t s = 0; s < sc.solids.size() && solid < 0; ++s)
+        if (sc.solids[s].shape.contains(p)) solid = int(s);
+      if (solid >= 0) {
+        const int type = sc.solids[size_t(solid)].motion ? kParticleMoving : kParticleFixed;
+        ps.push({float(p[0]), float(p[1])}, 0.f, type, uint16_t(sc.fluids.size() + size_t(solid)));
+        columnOf.push_back(i);
+        continue;
+      }
+      const bool inDomain = p[0] >= sc.domainMin[0] && p[0] <= sc.domainMax[0] && p[1] >= sc.domainMin[1] && p[1] <= sc.domainMax[1];
+      for (size_t f = 0; f < sc.fluids.size() && inDomain; ++f) {
+        if (!sc.fluids[f].shape.contains(p)) continue;
+        ps.push({float(p[0]), float(p[1])}, 0.f, kParticleFluid, uint16_t(f));
+        columnOf.push_back(i);
+        auto top = tops.emplace(i, p[1] + 0.5 * dp).first;
+        top->second = std::max(top->second, p[1] + 0.5 * dp);
+        auto bottom = bottoms.emplace(i, p[1] - 0.5 * dp).first;
+        bottom->second = std::min(bottom->second, p[1] - 0.5 * dp);
+        break;
+      }
+    }
+  }
+  if (tops.empty())
+    throw SceneError("scene '" + sc.name + "' yields no fluid particle at dp = " + std::to_string(dp) +
+                     ": the fluid regions lie inside solids or are smaller than dp");
+
+  RunConstants& k = out.constants;
+  k.h = sc.h();
+  k.depth = 0.0;
+  for (const auto& [col, top] : tops) k.depth = std::max(k.depth, top - bottoms.at(col));
+  k.c0 = sc.physics.c0 > 0.0 ? sc.physics.c0 : sc.physics.c0Coefficient * std::sqrt(sc.physics.gravity * k.depth);
+  if (!(k.c0 > 0.0))
+    throw SceneError("scene field 'physics.c0' is needed: with gravity 0 the coefficient on sqrt(g d) gives no speed of sound");
+  k.B = k.c0 * k.c0 * sc.physics.rho0 / double(kGamma);
+  k.mass = sc.physics.rho0 * dp * dp;
+
+  // Boundary particles take the pressure of the nearest water column within kernel reach,
+  // so a still tank starts in equilibrium and a dry wall starts unloaded.
+  const long reach = long(std::ceil(2.0 * k.h / dp)) + 1;
+  for (size_t n = 0; n < ps.size(); ++n) {
+    const long ownReach = ps.type[n] == kParticleFluid ? 0 : reach;
+    ps.rho[n] = float(hydrostaticDensity(tops, columnOf[n], ownReach, ps.pos[n][1], sc, k.B));
+  }
+  return out;
+}
+
+}  // namespace sph

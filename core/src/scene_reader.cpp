@@ -1,0 +1,416 @@
+// JSON scene -> validated Scene. Every field is read through FieldReader, which knows its
+// path ("physics.kernel"), rejects wrong types and out-of-range values, and reports unknown
+// keys with the nearest known name, so a typo never becomes a silent default.
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "sphflume/scene.hpp"
+
+namespace sph {
+
+using nlohmann::json;
+
+namespace {
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string typeName(const json& j) {
+  if (j.is_number()) return "a number";
+  if (j.is_string()) return "a string";
+  if (j.is_boolean()) return "true/false";
+  if (j.is_array()) return "a list";
+  if (j.is_object()) return "an object";
+  return "null";
+}
+
+class FieldReader {
+ public:
+  FieldReader(const json& j, std::string path) : j_(j), path_(std::move(path)) {
+    if (!j_.is_object()) fail("", "must be an object {...}, got " + typeName(j_));
+  }
+  ~FieldReader() noexcept(false) {
+    if (std::uncaught_exceptions() == 0) rejectUnknownKeys();
+  }
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw SceneError("scene field '" + at(key) + "' " + what);
+  }
+  std::string at(const std::string& key) const {
+    if (key.empty()) return path_.empty() ? "(top level)" : path_;
+    return path_.empty() ? key : path_ + "." + key;
+  }
+  bool has(const std::string& key) {
+    known_.insert(key);
+    return j_.contains(key);
+  }
+  const json& raw(const std::string& key) {
+    known_.insert(key);
+    if (!j_.contains(key)) fail(key, "is missing");
+    return j_.at(key);
+  }
+
+  double number(const std::string& key) {
+    const json& v = raw(key);
+    if (!v.is_number()) fail(key, "must be a number, got " + typeName(v));
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) fail(key, "must be finite");
+    return d;
+  }
+  double number(const std::string& key, double fallback) { return has(key) ? number(key) : fallback; }
+  double positive(const std::string& key, double fallback) {
+    const double d = number(key, fallback);
+    if (!(d > 0.0)) fail(key, "must be positive, got " + fmt(d));
+    return d;
+  }
+  double positive(const std::string& key) {
+    const double d = number(key);
+    if (!(d > 0.0)) fail(key, "must be positive, got " + fmt(d));
+    return d;
+  }
+  double inRange(const std::string& key, double fallback, double lo, double hi, const std::string& why) {
+    const double d = number(key, fallback);
+    if (d < lo || d > hi) fail(key, "= " + fmt(d) + " is outside [" + fmt(lo) + ", " + fmt(hi) + "]: " + why);
+    return d;
+  }
+  bool boolean(const std::string& key, bool fallback) {
+    if (!has(key)) return fallback;
+    const json& v = raw(key);
+    if (!v.is_boolean()) fail(key, "must be true or false, got " + typeName(v));
+    return v.get<bool>();
+  }
+  std::string string(const std::string& key) {
+    const json& v = raw(key);
+    if (!v.is_string()) fail(key, "must be a string, got " + typeName(v));
+    return v.get<std::string>();
+  }
+  std::string string(const std::string& key, const std::string& fallback) { return has(key) ? string(key) : fallback; }
+  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed) {
+    const std::string s = string(key, fallback);
+    if (std::find(allowed.begin(), allowed.end(), s) == allowed.end()) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
+      fail(key, "must be one of " + list + ", got \"" + s + "\"");
+    }
+    return s;
+  }
+  Point2 point(const std::string& key) { return pointOf(raw(key), at(key)); }
+  static Point2 pointOf(const json& v, const std::string& where) {
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      throw SceneError("scene field '" + where + "' must be a point [x, z] of two numbers, got " + v.dump());
+    Point2 p{v[0].get<double>(), v[1].get<double>()};
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1])) throw SceneError("scene field '" + where + "' must be finite");
+    return p;
+  }
+  const json& list(const std::string& key) {
+    const json& v = raw(key);
+    if (!v.is_array()) fail(key, "must be a list [...], got " + typeName(v));
+    return v;
+  }
+  const json& listOrEmpty(const std::string& key) {
+    static const json empty = json::array();
+    return has(key) ? list(key) : empty;
+  }
+
+ private:
+  void rejectUnknownKeys() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      if (known_.count(it.key())) continue;
+      std::string best;
+      size_t bestD = 3;
+      for (const auto& k : known_) {
+        const size_t d = editDistance(it.key(), k);
+        if (d < bestD) bestD = d, best = k;
+      }
+      std::string hint = best.empty() ? "; remove it" : "; did you mean '" + best + "'?";
+      std::string knownList;
+      for (const auto& k : known_) knownList += (knownList.empty() ? "" : ", ") + k;
+      throw SceneError("scene field '" + at(it.key()) + "' is not a known key" + hint + " (known here: " + knownList + ")");
+    }
+  }
+
+  const json& j_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+Shape readShape(FieldReader& r, const std::string& where) {
+  Shape s;
+  int kinds = 0;
+  if (r.has("box")) {
+    ++kinds;
+    FieldReader b(r.raw("box"), r.at("box"));
+    s.kind = Shape::Kind::Box;
+    s.min = b.point("min");
+    s.max = b.point("max");
+    if (!(s.max[0] > s.min[0] && s.max[1] > s.min[1])) b.fail("max", "must be above and to the right of min");
+  }
+  if (r.has("tank")) {
+    ++kinds;
+    FieldReader b(r.raw("tank"), r.at("tank"));
+    s.kind = Shape::Kind::Tank;
+    s.min = b.point("min");
+    s.max = b.point("max");
+    if (!(s.max[0] > s.min[0] && s.max[1] > s.min[1])) b.fail("max", "must be above and to the right of min");
+    s.thickness = b.has("thickness") ? b.positive("thickness") : 0.0;
+  }
+  if (r.has("polygon")) {
+    ++kinds;
+    const json& pts = r.list("polygon");
+    s.kind = Shape::Kind::Polygon;
+    for (size_t i = 0; i < pts.size(); ++i) s.polygon.push_back(FieldReader::pointOf(pts[i], r.at("polygon") + "." + std::to_string(i)));
+    if (s.polygon.size() < 3) r.fail("polygon", "needs at least 3 points [x, z]");
+    double area2 = 0.0;
+    for (size_t i = 0; i < s.polygon.size(); ++i) {
+      const Point2& a = s.polygon[i];
+      const Point2& b = s.polygon[(i + 1) % s.polygon.size()];
+      area2 += a[0] * b[1] - b[0] * a[1];
+    }
+    if (std::fabs(area2) < 1e-12) r.fail("polygon", "has zero area");
+  }
+  if (r.has("plate")) {
+    ++kinds;
+    FieldReader b(r.raw("plate"), r.at("plate"));
+    s.kind = Shape::Kind::Plate;
+    s.from = b.point("from");
+    s.to = b.point("to");
+    s.thickness = b.positive("thickness");
+    if (s.from == s.to) b.fail("to", "must differ from 'from'");
+  }
+  if (kinds != 1) throw SceneError("scene field '" + where + "' needs exactly one shape: box, polygon, plate or tank");
+  return s;
+}
+
+void requireInside(const Shape& s, const Scene& sc, const std::string& where) {
+  const Point2 lo = s.boundsMin(), hi = s.boundsMax();
+  const double eps = 1e-9;
+  if (lo[0] < sc.domainMin[0] - eps || lo[1] < sc.domainMin[1] - eps || hi[0] > sc.domainMax[0] + eps ||
+      hi[1] > sc.domainMax[1] + eps)
+    throw SceneError("scene field '" + where + "' spans x " + fmt(lo[0]) + ".." + fmt(hi[0]) + ", z " + fmt(lo[1]) + ".." +
+                     fmt(hi[1]) + " but the domain is x " + fmt(sc.domainMin[0]) + ".." + fmt(sc.domainMax[0]) + ", z " +
+                     fmt(sc.domainMin[1]) + ".." + fmt(sc.domainMax[1]) + "; enlarge 'domain' or move the region inside it");
+}
+
+void readPhysics(FieldReader& r, Scene& sc) {
+  PhysicsSettings& p = sc.physics;
+  p.kernel = r.choice("kernel", "wendland", {"cubic", "wendland"}) == "cubic" ? KernelKind::CubicSpline : KernelKind::WendlandC2;
+  p.hOverDp = r.inRange("h_over_dp", p.hOverDp, 1.0, 2.5, "h/dp below 1 leaves too few neighbours, above 2.5 wastes work; 1.2-2.1 is usual");
+  if (r.has("c0") && r.has("c0_coefficient")) r.fail("c0", "and 'c0_coefficient' are both given; keep one");
+  if (r.has("c0")) {
+    p.c0 = r.positive("c0");
+  } else {
+    p.c0Coefficient = r.positive("c0_coefficient", p.c0Coefficient);
+  }
+  p.alpha = r.inRange("alpha", p.alpha, 0.0, 1.0, "artificial viscosity is usually 0.01-0.1");
+  if (r.has("delta_sph")) {
+    FieldReader d(r.raw("delta_sph"), r.at("delta_sph"));
+    p.deltaSph = d.boolean("enabled", true);
+    p.deltaCoefficient = d.inRange("coefficient", p.deltaCoefficient, 0.0, 1.0, "delta-SPH uses 0.1 in most work");
+  }
+  p.cfl = r.inRange("cfl", p.cfl, 1e-3, 1.0, "the time step is CFL * h / c; 0.1-0.3 is usual");
+  p.gravity = r.inRange("gravity", p.gravity, 0.0, 100.0, "gravity in m/s^2 along -z");
+  p.rho0 = r.positive("rho0", p.rho0);
+}
+
+void readRun(FieldReader& r, Scene& sc) {
+  RunSettings& run = sc.run;
+  run.endTime = r.positive("end_time", run.endTime);
+  run.outputInterval = r.positive("output_interval", run.outputInterval);
+  run.gaugeInterval = r.positive("gauge_interval", run.gaugeInterval);
+  if (run.outputInterval > run.endTime) r.fail("output_interval", "= " + fmt(run.outputInterval) + " is longer than end_time " + fmt(run.endTime));
+}
+
+void checkResolution(const Scene& sc) {
+  const double h = sc.h();
+  const double layers = std::ceil(2.0 * h / sc.dp - 1e-9);
+  for (size_t i = 0; i < sc.solids.size(); ++i) {
+    const Solid& s = sc.solids[i];
+    const std::string where = "solids." + std::to_string(i) + " '" + s.name + "'";
+    if (s.shape.kind == Shape::Kind::Tank && s.shape.thickness > 0.0 && s.shape.thickness < 2.0 * h - 1e-9)
+      throw SceneError("scene field '" + where + ".tank.thickness' = " + fmt(s.shape.thickness) +
+                       " is thinner than the kernel support 2h = " + fmt(2 * h) + "; fluid would feel through the wall. Omit it (" +
+                       fmt(layers) + " layers of dp are used) or make it >= 2h");
+    if (s.shape.kind == Shape::Kind::Plate && s.shape.thickness < 2.0 * sc.dp - 1e-9)
+      throw SceneError("scene field '" + where + ".plate.thickness' = " + fmt(s.shape.thickness) + " is less than 2 dp = " +
+                       fmt(2 * sc.dp) + ": the particle lattice cannot make it watertight. Use a smaller dp or a thicker plate");
+    if (s.motion) {
+      const Point2 lo = s.shape.boundsMin(), hi = s.shape.boundsMax();
+      if (std::min(hi[0] - lo[0], hi[1] - lo[1]) < 2.0 * h - 1e-9)
+        throw SceneError("scene field '" + where + "' moves but is thinner than the kernel support 2h = " + fmt(2 * h) +
+                         "; make it at least 2h thick so no fluid feels through it");
+    }
+  }
+  for (size_t i = 0; i < sc.fluids.size(); ++i) {
+    const Point2 lo = sc.fluids[i].shape.boundsMin(), hi = sc.fluids[i].shape.boundsMax();
+    if (std::min(hi[0] - lo[0], hi[1] - lo[1]) < 2.0 * sc.dp)
+      throw SceneError("scene field 'fluid." + std::to_string(i) + "' '" + sc.fluids[i].name + "' is less than 2 dp = " +
+                       fmt(2 * sc.dp) + " across: too coarse to hold particles. Refine dp or enlarge it");
+  }
+}
+
+const json kEmptyObject = json::object();
+
+Scene buildScene(const json& root, const std::string& source) {
+  Scene sc;
+  sc.sourcePath = source;
+  FieldReader r(root, "");
+  sc.name = r.string("name", "scene");
+  sc.dp = r.positive("dp");
+  {
+    FieldReader d(r.raw("domain"), "domain");
+    sc.domainMin = d.point("min");
+    sc.domainMax = d.point("max");
+    if (!(sc.domainMax[0] > sc.domainMin[0] && sc.domainMax[1] > sc.domainMin[1])) d.fail("max", "must be above and to the right of min");
+    const double small = std::min(sc.domainMax[0] - sc.domainMin[0], sc.domainMax[1] - sc.domainMin[1]);
+    if (sc.dp > small / 4.0)
+      r.fail("dp", "= " + fmt(sc.dp) + " is too coarse for a domain " + fmt(small) + " m across; use dp <= " + fmt(small / 4.0));
+  }
+  {
+    FieldReader p(r.has("physics") ? r.raw("physics") : kEmptyObject, "physics");
+    readPhysics(p, sc);
+  }
+  {
+    FieldReader p(r.has("run") ? r.raw("run") : kEmptyObject, "run");
+    readRun(p, sc);
+  }
+  const json& fluids = r.list("fluid");
+  if (fluids.empty()) r.fail("fluid", "is empty: a scene needs at least one fluid region");
+  for (size_t i = 0; i < fluids.size(); ++i) {
+    const std::string where = "fluid." + std::to_string(i);
+    FieldReader f(fluids[i], where);
+    FluidRegion fr;
+    fr.name = f.string("name", "fluid_" + std::to_string(i));
+    fr.shape = readShape(f, where);
+    if (fr.shape.kind == Shape::Kind::Tank || fr.shape.kind == Shape::Kind::Plate) f.fail("", "must be a box or a polygon");
+    requireInside(fr.shape, sc, where + " '" + fr.name + "'");
+    sc.fluids.push_back(std::move(fr));
+  }
+  const json& solids = r.listOrEmpty("solids");
+  for (size_t i = 0; i < solids.size(); ++i) {
+    const std::string where = "solids." + std::to_string(i);
+    FieldReader f(solids[i], where);
+    Solid s;
+    s.name = f.string("name", "solid_" + std::to_string(i));
+    s.shape = readShape(f, where);
+    if (s.shape.kind == Shape::Kind::Tank && s.shape.thickness == 0.0)
+      s.shape.thickness = std::ceil(2.0 * sc.h() / sc.dp - 1e-9) * sc.dp;  // walls as thick as the kernel support
+    if (f.has("motion")) {
+      FieldReader m(f.raw("motion"), f.at("motion"));
+      auto motion = std::make_shared<Motion>();
+      for (const char* axis : {"x", "z"}) {
+        if (!m.has(axis)) continue;
+        try {
+          (axis[0] == 'x' ? motion->x : motion->z) = Expression::parse(m.string(axis));
+        } catch (const std::invalid_argument& e) {
+          m.fail(axis, std::string("is not a valid formula of t: ") + e.what());
+        }
+      }
+      s.motion = std::move(motion);
+    }
+    sc.solids.push_back(std::move(s));
+  }
+  std::set<std::string> columns;
+  const json& gauges = r.listOrEmpty("gauges");
+  for (size_t i = 0; i < gauges.size(); ++i) {
+    const std::string where = "gauges." + std::to_string(i);
+    FieldReader g(gauges[i], where);
+    Gauge gauge{g.string("name"), g.number("x")};
+    if (gauge.x < sc.domainMin[0] || gauge.x > sc.domainMax[0])
+      g.fail("x", "= " + fmt(gauge.x) + " is outside the domain (x " + fmt(sc.domainMin[0]) + ".." + fmt(sc.domainMax[0]) + ")");
+    if (!columns.insert(gauge.name).second || gauge.name == "time") g.fail("name", "'" + gauge.name + "' is used twice or reserved; names must be unique");
+    sc.gauges.push_back(gauge);
+  }
+  const json& probes = r.listOrEmpty("probes");
+  for (size_t i = 0; i < probes.size(); ++i) {
+    const std::string where = "probes." + std::to_string(i);
+    FieldReader g(probes[i], where);
+    Probe probe{g.string("name"), g.point("point")};
+    if (probe.point[0] < sc.domainMin[0] || probe.point[0] > sc.domainMax[0] || probe.point[1] < sc.domainMin[1] ||
+        probe.point[1] > sc.domainMax[1])
+      g.fail("point", "[" + fmt(probe.point[0]) + ", " + fmt(probe.point[1]) + "] is outside the domain");
+    if (!columns.insert(probe.name).second || probe.name == "time") g.fail("name", "'" + probe.name + "' is used twice or reserved; names must be unique");
+    sc.probes.push_back(probe);
+  }
+  checkResolution(sc);
+  return sc;
+}
+
+void applyOverride(json& root, const Override& o) {
+  json* node = &root;
+  std::stringstream path(o.path);
+  std::string part, walked;
+  std::vector<std::string> parts;
+  while (std::getline(path, part, '.')) parts.push_back(part);
+  if (parts.empty() || o.path.empty()) throw SceneError("--set needs key=value with a key such as physics.c0");
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& p = parts[i];
+    walked += (walked.empty() ? "" : ".") + p;
+    const bool last = i + 1 == parts.size();
+    if (node->is_array()) {
+      char* end = nullptr;
+      const long idx = std::strtol(p.c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || size_t(idx) >= node->size())
+        throw SceneError("--set " + o.path + ": '" + walked + "' needs an index 0.." + std::to_string(int(node->size()) - 1));
+      node = &(*node)[size_t(idx)];
+    } else if (node->is_object() || node->is_null()) {
+      if (!last && !node->contains(p)) (*node)[p] = json::object();
+      node = &(*node)[p];
+    } else {
+      throw SceneError("--set " + o.path + ": '" + walked + "' is inside a value that is not an object or list");
+    }
+  }
+  json value = json::parse(o.value, nullptr, false);
+  *node = value.is_discarded() ? json(o.value) : value;
+}
+
+}  // namespace
+
+Override parseOverride(const std::string& s) {
+  const size_t eq = s.find('=');
+  if (eq == std::string::npos || eq == 0) throw SceneError("--set '" + s + "' must have the form key.path=value, e.g. physics.c0=30");
+  return {s.substr(0, eq), s.substr(eq + 1)};
+}
+
+Scene readSceneText(const std::string& text, const std::vector<Override>& overrides, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw SceneError("scene " + source + " is not valid JSON: " + e.what());
+  }
+  for (const Override& o : overrides) applyOverride(root, o);
+  return buildScene(root, source);
+}
+
+Scene readScene(const std::string& path, const std::vector<Override>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError("scene file '" + path + "' cannot be opened; check the path");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return readSceneText(ss.str(), overrides, path);
+}
+
+}  // namespace sph

@@ -1,0 +1,214 @@
+#include "sphflume/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sphflume/cuda_backend.hpp"
+#include "sphflume/gauges.hpp"
+
+namespace sph {
+
+namespace {
+
+BackendConfig<2> makeConfig(const Scene& sc, const RunConstants& k, const ParticleSet<2>& ps) {
+  BackendConfig<2> c{};
+  PhysicsParams<2>& p = c.physics;
+  p.rho0 = float(sc.physics.rho0);
+  p.B = float(k.B);
+  p.c0 = float(k.c0);
+  p.h = float(k.h);
+  p.eta2 = float(0.01 * k.h * k.h);
+  p.mass = float(k.mass);
+  p.alpha = float(sc.physics.alpha);
+  p.deltaHC0x2 = float(2.0 * sc.physics.deltaCoefficient * k.h * k.c0);
+  p.gravity = {0.f, float(-sc.physics.gravity)};
+  p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
+  c.kernel = sc.physics.kernel;
+  c.deltaSph = sc.physics.deltaSph;
+  c.domainMin = {float(sc.domainMin[0]), float(sc.domainMin[1])};
+  c.domainMax = {float(sc.domainMax[0]), float(sc.domainMax[1])};
+  c.rhoMin = float(0.5 * sc.physics.rho0);
+  c.rhoMax = float(1.5 * sc.physics.rho0);
+
+  // The grid covers the domain and every solid, with one spare cell around.
+  double lo[2] = {sc.domainMin[0], sc.domainMin[1]}, hi[2] = {sc.domainMax[0], sc.domainMax[1]};
+  for (size_t i = 0; i < ps.size(); ++i)
+    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], double(ps.pos[i][d])), hi[d] = std::max(hi[d], double(ps.pos[i][d]));
+  const double cell = 2.0 * k.h * (1.0 + kNeighbourSkin);
+  c.grid.invCell = float(1.0 / cell);
+  for (int d = 0; d < 2; ++d) {
+    c.grid.origin[d] = float(lo[d] - cell);
+    c.grid.dims[d] = int(std::ceil((hi[d] - lo[d]) / cell)) + 3;
+  }
+  return c;
+}
+
+std::string where(const Vec<2>& r) {
+  std::ostringstream s;
+  s << "(x " << r[0] << ", z " << r[1] << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const BackendConfig<2>& config, std::string& reason) {
+  std::string why;
+  if (choice.request == "cuda") {
+    reason = "cuda: requested";
+    return makeCudaBackend(config);
+  }
+  if (choice.request == "auto") {
+    if (cudaUsable(why)) {
+      try {
+        reason = "auto picked cuda: a usable GPU was found";
+        return makeCudaBackend(config);
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+    }
+    reason = "auto picked cpu: " + why;
+    return makeCpuBackend<2>(config, choice.threads);
+  }
+  if (choice.request != "cpu") throw std::invalid_argument("--backend must be cpu, cuda or auto, got '" + choice.request + "'");
+  reason = "cpu: requested";
+  return makeCpuBackend<2>(config, choice.threads);
+}
+
+Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_(scene) {
+  GeneratedScene g = generateParticles(scene_);
+  particles_ = std::move(g.particles);
+  constants_ = g.constants;
+  fluidCount_ = particles_.countOfType(kParticleFluid);
+  config_ = makeConfig(scene_, constants_, particles_);
+  backend_ = makeBackend(choice, config_, backendReason_);
+  backend_->upload(particles_);
+  samples_.columns.push_back("time");
+  for (const Gauge& g : scene_.gauges) samples_.columns.push_back(g.name);
+  for (const Probe& p : scene_.probes) samples_.columns.push_back(p.name);
+  sample();
+}
+
+std::vector<PartMotion<2>> Simulation::motionBetween(double t0, double t1) const {
+  std::vector<PartMotion<2>> m(particles_.partNames.size(), PartMotion<2>{zeroVec<2>(), zeroVec<2>()});
+  const double eps = 1e-6;
+  for (size_t s = 0; s < scene_.solids.size(); ++s) {
+    const Motion* mo = scene_.solids[s].motion.get();
+    if (!mo) continue;
+    PartMotion<2>& pm = m[scene_.fluids.size() + s];
+    pm.delta = {float(mo->x(t1) - mo->x(t0)), float(mo->z(t1) - mo->z(t0))};
+    pm.vel = {float((mo->x(t1 + eps) - mo->x(t1 - eps)) / (2 * eps)), float((mo->z(t1 + eps) - mo->z(t1 - eps)) / (2 * eps))};
+  }
+  return m;
+}
+
+void Simulation::fail(const StepMaxima& m) {
+  const ParticleSet<2>& ps = particles();
+  const size_t i = size_t(m.faultParticle);
+  std::ostringstream s;
+  s << "run stopped at t = " << time_ << " s (step " << steps_ << "): ";
+  const std::string kind = ps.type[i] == kParticleFluid ? "fluid" : "boundary";
+  const std::string part = ps.partNames[ps.part[i]];
+  switch (m.fault) {
+    case Fault::NotFinite:
+      s << kind << " particle " << i << " of '" << part << "' has a non-finite position or velocity: the run went unstable. "
+        << "Lower physics.cfl or raise physics.c0";
+      break;
+    case Fault::LeftDomain:
+      s << "fluid particle " << i << " of '" << part << "' left the domain at " << where(ps.pos[i])
+        << ". Enlarge 'domain' if water really goes there; otherwise the run went unstable (lower physics.cfl, raise physics.c0)";
+      break;
+    case Fault::DensityOutOfRange:
+      s << kind << " particle " << i << " of '" << part << "' at " << where(ps.pos[i]) << " has density " << ps.rho[i]
+        << " kg/m^3, outside [" << config_.rhoMin << ", " << config_.rhoMax << "]: the flow is far more compressed or stretched "
+        << "than weakly compressible SPH allows. Raise physics.c0 (now " << constants_.c0 << " m/s) or lower physics.cfl";
+      break;
+    case Fault::None:
+      s << "the time step collapsed to " << m.maxAcc << " s. Lower physics.cfl or raise physics.c0";
+      break;
+  }
+  throw RunError(s.str());
+}
+
+void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  auto lastReport = start;
+  const double h = constants_.h, c0 = constants_.c0, cfl = scene_.physics.cfl;
+  while (time_ < target - 1e-12) {
+    const StepMaxima m = backend_->beginStep();
+    if (m.fault != Fault::None) fail(m);
+    double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
+    if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+    const double event = std::min(target, nextSample_);
+    const double left = event - time_;
+    if (left <= dt) {
+      dt = left;
+    } else if (left < 2.0 * dt) {
+      dt = 0.5 * left;  // two even steps instead of a sliver
+    }
+    if (!(dt > 1e-12 * std::max(1.0, h / c0))) {
+      StepMaxima collapsed;
+      collapsed.maxAcc = float(dt);
+      fail(collapsed);
+    }
+    backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
+    time_ += dt;
+    ++steps_;
+    particlesCurrent_ = false;
+    interactions_ = backend_->lastInteractions();
+    if (time_ >= nextSample_ - 1e-12) sample();
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - lastReport > std::chrono::seconds(1)) {
+      lastReport = now;
+      progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
+    }
+  }
+  wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+const ParticleSet<2>& Simulation::particles() {
+  if (!particlesCurrent_) {
+    backend_->download(particles_);
+    particlesCurrent_ = true;
+  }
+  return particles_;
+}
+
+std::vector<float> Simulation::pressures() {
+  const ParticleSet<2>& ps = particles();
+  std::vector<float> p(ps.size());
+  for (size_t i = 0; i < ps.size(); ++i) p[i] = pressureFromDensity(ps.rho[i], config_.physics.rho0, config_.physics.B);
+  return p;
+}
+
+double Simulation::fluidMass() {
+  const ParticleSet<2>& ps = particles();
+  size_t inside = 0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    if (ps.type[i] != kParticleFluid) continue;
+    const Vec<2>& r = ps.pos[i];
+    inside += r[0] >= scene_.domainMin[0] && r[0] <= scene_.domainMax[0] && r[1] >= scene_.domainMin[1] && r[1] <= scene_.domainMax[1];
+  }
+  return double(inside) * constants_.mass;
+}
+
+void Simulation::sample() {
+  std::vector<double> row{time_};
+  nextSample_ = (std::floor(time_ / scene_.run.gaugeInterval + 1e-9) + 1.0) * scene_.run.gaugeInterval;
+  if (scene_.gauges.empty() && scene_.probes.empty()) {
+    samples_.rows.push_back(std::move(row));
+    return;
+  }
+  const ParticleSet<2>& ps = particles();
+  const std::vector<float> p = pressures();
+  std::vector<uint8_t> fluid(ps.size());
+  for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
+  const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1, float(constants_.mass)};
+  const GaugeIndex index(view, scene_.physics.kernel, constants_.h);
+  const double zMin = config_.grid.origin[1], zMax = scene_.domainMax[1];
+  for (const Gauge& g : scene_.gauges) row.push_back(index.waterLevel(g.x, zMin, zMax));
+  for (const Probe& pr : scene_.probes) row.push_back(index.probePressure(pr.point[0], pr.point[1]));
+  samples_.rows.push_back(std::move(row));
+}
+
+}  // namespace sph
