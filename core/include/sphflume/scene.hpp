@@ -59,7 +59,10 @@ struct Probe {
 
 struct PhysicsSettings {
   KernelKind kernel = KernelKind::WendlandC2;
-X
+  // h/dp 1.5 and c0 = 20 sqrt(g d): the kernel's gradient sum on a square lattice is within
+  // 0.3 % of exact and hydrostatic compression stays near 0.5 %, which keeps still-water
+  // pressures within 1 % (README, "Choosing h and c0").
+  double hOverDp = 1.5;
   double c0 = 0.0;                     // explicit speed of sound, or 0 to use the coefficient
   double c0Coefficient = 20.0;         // c0 = coefficient * sqrt(g * depth)
   double alpha = 0.01;
