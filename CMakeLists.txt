@@ -21,10 +21,32 @@ endif()
 add_subdirectory(core)
 
 if(SPHFLUME_PLUGIN)
+  # With components: a bare find_package(ParaView) probes for Qt5 on Debian's paraview-dev.
   find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
   if(ParaView_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
-    add_subdirectory(filters)
-    add_subdirectory(plugin)
+    # The plugin's filters use these VTK modules (they come with ParaView).
+    find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
+      FiltersCore FiltersGeneral FiltersPoints)
+    include(GNUInstallDirs)
+    # plugin/paraview.plugin describes the SPHFlume plugin; plugin/CMakeLists.txt builds it
+    # with the VTK modules plugin/source (the SPH Flume source) and filters/.
+    # The library lands in build/lib/paraview-5.11/plugins/SPHFlume/SPHFlume.so.
+    set(_paraview_plugin_default_SPHFlume ON)
+    paraview_plugin_scan(
+      PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/plugin/paraview.plugin"
+      PROVIDES_PLUGINS sphflume_plugins
+      REQUIRES_MODULES sphflume_plugin_modules)
+    foreach(module IN LISTS sphflume_plugin_modules)
+      if(NOT TARGET "${module}")
+        message(FATAL_ERROR "ParaView lacks the module ${module} that the SPHFlume plugin needs")
+      endif()
+    endforeach()
+    paraview_plugin_build(
+      RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
+      LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+      LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+      PLUGINS ${sphflume_plugins})
+    message(STATUS "sph-flume: building the SPHFlume ParaView plugin (ParaView ${ParaView_VERSION})")
   endif()
 endif()
 

@@ -1,5 +1,4 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
 
 add_executable(sphflume_unit_tests
   unit/test_kernels.cpp
@@ -11,8 +10,20 @@ add_executable(sphflume_unit_tests
   unit/test_dam_break.cpp)
 target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes")
-gtest_discover_tests(sphflume_unit_tests DISCOVERY_TIMEOUT 60)
+# One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
+# simulated once and shared by its checks.
+foreach(suite Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak)
+  add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
+endforeach()
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
 
 add_subdirectory(bench)
+
+# GPU parity tests (CUDA backend) and pvbatch tests (ParaView plugin) live in their own folders.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)
+  add_subdirectory(gpu)
+endif()
+if(TARGET SPHFlume AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pvbatch/CMakeLists.txt)
+  add_subdirectory(pvbatch)
+endif()

@@ -66,9 +66,7 @@ class CpuBackend final : public Backend<D> {
         predictFluid(dt, pos_[i], vel_[i], rho_[i], acc_[i], drho_[i], posStar_[i], velStar_[i], rhoStar_[i]);
       } else {
         const PartMotion<D>& m = toHalf[part_[i]];
-        posStar_[i] = pos_[i] + m.delta;
-        velStar_[i] = m.vel;
-        rhoStar_[i] = clampBoundaryDensity(rho_[i] + 0.5f * dt * drho_[i], rho0);
+        predictBoundary(dt, pos_[i], rho_[i], drho_[i], m.delta, m.vel, rho0, posStar_[i], velStar_[i], rhoStar_[i]);
       }
     }
     StepMaxima unused;
@@ -79,9 +77,7 @@ class CpuBackend final : public Backend<D> {
         correctFluid(dt, pos_[i], vel_[i], rho_[i], velStar_[i], acc_[i], drho_[i]);
       } else {
         const PartMotion<D>& m = toEnd[part_[i]];
-        pos_[i] = pos_[i] + m.delta;
-        vel_[i] = m.vel;
-        rho_[i] = clampBoundaryDensity(rho_[i] + dt * drho_[i], rho0);
+        correctBoundary(dt, pos_[i], vel_[i], rho_[i], drho_[i], m.delta, m.vel, rho0);
       }
     }
   }

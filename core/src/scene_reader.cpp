@@ -240,7 +240,6 @@ void readRun(FieldReader& r, Scene& sc) {
   run.endTime = r.positive("end_time", run.endTime);
   run.outputInterval = r.positive("output_interval", run.outputInterval);
   run.gaugeInterval = r.positive("gauge_interval", run.gaugeInterval);
-  if (run.outputInterval > run.endTime) r.fail("output_interval", "= " + fmt(run.outputInterval) + " is longer than end_time " + fmt(run.endTime));
 }
 
 void checkResolution(const Scene& sc) {

@@ -130,39 +130,48 @@ void Simulation::fail(const StepMaxima& m) {
   throw RunError(s.str());
 }
 
+void Simulation::step(double target) {
+  const double h = constants_.h, c0 = constants_.c0, cfl = scene_.physics.cfl;
+  const StepMaxima m = backend_->beginStep();
+  if (m.fault != Fault::None) fail(m);
+  double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
+  if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+  const double left = std::min(target, nextSample_) - time_;
+  if (left <= dt) {
+    dt = left;
+  } else if (left < 2.0 * dt) {
+    dt = 0.5 * left;  // two even steps instead of a sliver
+  }
+  if (!(dt > 1e-12 * std::max(1.0, h / c0))) {
+    StepMaxima collapsed;
+    collapsed.maxAcc = float(dt);
+    fail(collapsed);
+  }
+  backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
+  time_ += dt;
+  ++steps_;
+  particlesCurrent_ = false;
+  interactions_ = backend_->lastInteractions();
+  if (time_ >= nextSample_ - 1e-12) sample();
+}
+
 void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
-  const double h = constants_.h, c0 = constants_.c0, cfl = scene_.physics.cfl;
   while (time_ < target - 1e-12) {
-    const StepMaxima m = backend_->beginStep();
-    if (m.fault != Fault::None) fail(m);
-    double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
-    if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
-    const double event = std::min(target, nextSample_);
-    const double left = event - time_;
-    if (left <= dt) {
-      dt = left;
-    } else if (left < 2.0 * dt) {
-      dt = 0.5 * left;  // two even steps instead of a sliver
-    }
-    if (!(dt > 1e-12 * std::max(1.0, h / c0))) {
-      StepMaxima collapsed;
-      collapsed.maxAcc = float(dt);
-      fail(collapsed);
-    }
-    backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
-    time_ += dt;
-    ++steps_;
-    particlesCurrent_ = false;
-    interactions_ = backend_->lastInteractions();
-    if (time_ >= nextSample_ - 1e-12) sample();
+    step(target);
     const auto now = std::chrono::steady_clock::now();
     if (progress && now - lastReport > std::chrono::seconds(1)) {
       lastReport = now;
       progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
     }
   }
+  wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Simulation::advanceSteps(long n) {
+  const auto start = std::chrono::steady_clock::now();
+  for (long k = 0; k < n && time_ < scene_.run.endTime - 1e-12; ++k) step(scene_.run.endTime);
   wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -121,4 +121,24 @@ SPH_HD void correctFluid(float dt, Vec<D>& r, Vec<D>& v, float& rho, const Vec<D
 // Boundary density never drops below rho0: a wall must not suck fluid into itself.
 SPH_HD float clampBoundaryDensity(float rho, float rho0) { return rho < rho0 ? rho0 : rho; }
 
+// Boundary particles follow their part's prescribed motion (delta from the pose at the start
+// of the step, velocity at the new pose); their density integrates the continuity rate.
+// Predictor: to t + dt/2 ...
+template <int D>
+SPH_HD void predictBoundary(float dt, const Vec<D>& r, float rho, float drho, const Vec<D>& delta, const Vec<D>& vel,
+                            float rho0, Vec<D>& rStar, Vec<D>& vStar, float& rhoStar) {
+  rStar = r + delta;
+  vStar = vel;
+  rhoStar = clampBoundaryDensity(rho + 0.5f * dt * drho, rho0);
+}
+
+// ... corrector: to t + dt with the rate of the predicted state.
+template <int D>
+SPH_HD void correctBoundary(float dt, Vec<D>& r, Vec<D>& v, float& rho, float drhoStar, const Vec<D>& delta,
+                            const Vec<D>& vel, float rho0) {
+  r = r + delta;
+  v = vel;
+  rho = clampBoundaryDensity(rho + dt * drhoStar, rho0);
+}
+
 }  // namespace sph

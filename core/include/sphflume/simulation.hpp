@@ -53,6 +53,8 @@ class Simulation {
   // Advances to time t (landing on it exactly), sampling gauges on the way. Throws RunError
   // when the run goes unstable; the samples taken so far stay available.
   void advanceTo(double t, const std::function<void(const Progress&)>& progress = {});
+  // Advances by n time steps (fewer if the scene's end time comes first): for benchmarks.
+  void advanceSteps(long n);
 
   // The particles at the current time, in generation order.
   const ParticleSet<2>& particles();
@@ -64,6 +66,7 @@ class Simulation {
   std::vector<float> pressures();
 
  private:
+  void step(double target);  // one time step, landing on target or the next gauge sample
   void sample();
   std::vector<PartMotion<2>> motionBetween(double t0, double t1) const;
   [[noreturn]] void fail(const StepMaxima& m);

@@ -1,0 +1,257 @@
+#pragma once
+// Device kernels of the CUDA backend (2-D). All physics comes from the SPH_HD functions of
+// physics.hpp, kernels.hpp and cell_grid.hpp / cell_list.hpp; this file only moves data.
+//
+// Layout (structure of arrays, in cell-sorted order):
+//   pos  float2 (x, z)                  read for every neighbour candidate
+//   vrp  float4 (vx, vz, +-rho, P/rho^2)  read for every neighbour within 2h; the sign bit of
+//        the density says fluid (+) or boundary (-), so no separate type load is needed
+//   meta unsigned: particle type (2 bits) | part index << 2; id: index at upload
+#include <cuda_runtime.h>
+
+#include "sphflume/backend.hpp"
+#include "sphflume/cell_list.hpp"
+
+namespace sph::cuda {
+
+constexpr int kBlock = 256;
+
+// Reductions of one step, in one small device block copied to the host once per step.
+struct DeviceMaxima {
+  unsigned maxAcc2;    // float bits of max |a|^2 (non-negative floats order like unsigned)
+  unsigned maxVisc;    // float bits of max visc term
+  unsigned maxSpeed2;  // float bits of max |v|^2
+  unsigned pad;
+  unsigned long long count1, count2;  // neighbour pairs visited by evaluation 1 and 2
+  // Faults as ~key, so that zero means none and atomicMax finds the lowest sorted index:
+  // bin: key = index << 33 | notFinite << 32 | original id; density: index << 32 | id.
+  unsigned long long binFault, densityFault;
+};
+
+constexpr unsigned kTypeMask = 3u;
+
+SPH_HD Vec<2> toVec(float2 a) { return Vec<2>{{a.x, a.y}}; }
+SPH_HD float2 toF2(const Vec<2>& a) { return make_float2(a[0], a[1]); }
+// Density with the particle's kind in the sign bit (exact: only the sign bit changes).
+__device__ __forceinline__ float signedRho(float rho, bool fluid) { return fluid ? fabsf(rho) : -fabsf(rho); }
+__device__ __forceinline__ bool isFluid(float signedRho) { return !signbit(signedRho); }
+
+__device__ __forceinline__ void atomicMaxFloat(unsigned* slot, float v) {
+  // v >= 0 and not NaN (callers reduce with fmaxf from 0, which drops NaN like std::max).
+  atomicMax(slot, __float_as_uint(v));
+}
+
+// Block-wide max of three non-negative floats and sum of a count, then one atomic each.
+__device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsigned count, DeviceMaxima* m, bool withMaxima,
+                                            unsigned long long* countSlot) {
+  __shared__ float sA[kBlock / 32], sV[kBlock / 32], sS[kBlock / 32];
+  __shared__ unsigned sC[kBlock / 32];
+  for (int o = 16; o > 0; o >>= 1) {
+    if (withMaxima) {
+      a2 = fmaxf(a2, __shfl_down_sync(0xffffffffu, a2, o));
+      visc = fmaxf(visc, __shfl_down_sync(0xffffffffu, visc, o));
+      s2 = fmaxf(s2, __shfl_down_sync(0xffffffffu, s2, o));
+    }
+    count += __shfl_down_sync(0xffffffffu, count, o);
+  }
+  const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5;
+  if (lane == 0) {
+    sA[warp] = a2;
+    sV[warp] = visc;
+    sS[warp] = s2;
+    sC[warp] = count;
+  }
+  __syncthreads();
+  if (warp == 0) {
+    constexpr int nw = kBlock / 32;
+    a2 = lane < nw ? sA[lane] : 0.f;
+    visc = lane < nw ? sV[lane] : 0.f;
+    s2 = lane < nw ? sS[lane] : 0.f;
+    count = lane < nw ? sC[lane] : 0u;
+    for (int o = 16; o > 0; o >>= 1) {
+      if (withMaxima) {
+        a2 = fmaxf(a2, __shfl_down_sync(0xffffffffu, a2, o));
+        visc = fmaxf(visc, __shfl_down_sync(0xffffffffu, visc, o));
+        s2 = fmaxf(s2, __shfl_down_sync(0xffffffffu, s2, o));
+      }
+      count += __shfl_down_sync(0xffffffffu, count, o);
+    }
+    if (lane == 0) {
+      if (withMaxima) {
+        if (a2 > 0.f) atomicMaxFloat(&m->maxAcc2, a2);
+        if (visc > 0.f) atomicMaxFloat(&m->maxVisc, visc);
+        if (s2 > 0.f) atomicMaxFloat(&m->maxSpeed2, s2);
+      }
+      if (count) atomicAdd(countSlot, (unsigned long long)count);
+    }
+  }
+}
+
+// 1. Fault checks on the state at t^n (as the CPU's binAndSort) and the cell key of each particle.
+__global__ void __launch_bounds__(kBlock) binKernel(int n, CellGrid<2> grid, float2 dmin, float2 dmax, const float2* __restrict__ pos,
+                                                    const float4* __restrict__ vrp, const unsigned* __restrict__ meta,
+                                                    const unsigned* __restrict__ id, unsigned* __restrict__ keys,
+                                                    unsigned* __restrict__ vals, DeviceMaxima* m) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const float2 r = pos[i];
+  const float4 v = vrp[i];
+  const bool finite = isfinite(r.x) && isfinite(r.y) && isfinite(v.x) && isfinite(v.y);
+  const bool inside = r.x >= dmin.x && r.x <= dmax.x && r.y >= dmin.y && r.y <= dmax.y;
+  if (!finite || (!inside && (meta[i] & kTypeMask) == kParticleFluid)) {
+    const unsigned long long key = (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(!finite) << 32) | id[i];
+    atomicMax(&m->binFault, ~key);
+  }
+  keys[i] = finite ? static_cast<unsigned>(grid.cellOf(toVec(r))) : 0u;
+  vals[i] = static_cast<unsigned>(i);
+}
+
+// 3. Gather into cell order, P/rho^2 for the first evaluation, the density check, and the
+// start of every cell (each cell's entry written by exactly one thread; no memset).
+__global__ void __launch_bounds__(kBlock) gatherKernel(int n, int numCells, const unsigned* __restrict__ sortedKeys,
+                                                       const unsigned* __restrict__ order, const float2* __restrict__ posIn,
+                                                       const float4* __restrict__ vrpIn, const unsigned* __restrict__ metaIn,
+                                                       const unsigned* __restrict__ idIn, float2* __restrict__ posOut,
+                                                       float4* __restrict__ vrpOut, unsigned* __restrict__ metaOut,
+                                                       unsigned* __restrict__ idOut, unsigned* __restrict__ cellStart, float rho0,
+                                                       float B, float rhoMin, float rhoMax, DeviceMaxima* m) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= n) return;
+  const unsigned j = order[k];
+  float4 v = vrpIn[j];
+  const unsigned idj = idIn[j];
+  const float rho = fabsf(v.z);
+  v.w = pressureTerm(rho, rho0, B);
+  posOut[k] = posIn[j];
+  vrpOut[k] = v;
+  metaOut[k] = metaIn[j];
+  idOut[k] = idj;
+  if (!(rho >= rhoMin && rho <= rhoMax)) {
+    const unsigned long long key = (static_cast<unsigned long long>(k) << 32) | idj;
+    atomicMax(&m->densityFault, ~key);
+  }
+  const unsigned c = sortedKeys[k];
+  const unsigned prev = k == 0 ? 0u : sortedKeys[k - 1] + 1u;
+  for (unsigned cc = prev; cc <= c; ++cc) cellStart[cc] = static_cast<unsigned>(k);
+  if (k == n - 1)
+    for (unsigned cc = c + 1; cc <= static_cast<unsigned>(numCells); ++cc) cellStart[cc] = static_cast<unsigned>(n);
+}
+
+// Arguments of a force evaluation.
+template <class K>
+struct EvalArgs {
+  int n;
+  K kern;
+  float support2;
+  CellGrid<2> grid;
+  PhysicsParams<2> phys;
+  const unsigned* cellStart;
+  const float2* pos;  // the state evaluated (t^n, or the predicted state)
+  const float4* vrp;
+  // evaluation 1: rates out
+  float2* acc;
+  float* drho;
+  // evaluation 2: the corrector, applied in place to the state at t^n
+  float2* statePos;
+  float4* stateVrp;
+  const unsigned* meta;
+  const PartMotion<2>* toEnd;
+  float dt;
+  DeviceMaxima* maxima;
+};
+
+// 4./6. One force evaluation, a thread per particle gathering from its 3x3 cell stencil
+// (the CPU backend's loop, term for term). Second = false: writes the rates and reduces the
+// dt maxima. Second = true: the corrector is fused in, since it needs only the particle's own
+// rates and the state at t^n, which no thread of this evaluation reads.
+template <class K, bool Delta, bool Second>
+__global__ void __launch_bounds__(kBlock) interactKernel(const EvalArgs<K> a) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  float maxAcc2 = 0.f, maxVisc = 0.f, maxSpeed2 = 0.f;
+  unsigned count = 0;
+  if (i < a.n) {
+    const PhysicsParams<2>& p = a.phys;
+    const Vec<2> ri = toVec(a.pos[i]);
+    const float4 vi4 = a.vrp[i];
+    const Vec<2> vi{{vi4.x, vi4.y}};
+    const bool fluidI = isFluid(vi4.z);
+    const float rhoI = fabsf(vi4.z), pTermI = vi4.w;
+    const float2* __restrict__ pos = a.pos;
+    const float4* __restrict__ vrp = a.vrp;
+    Rates<2> out = zeroRates<2>();
+    forEachCandidate(a.grid, a.cellStart, ri, [&](unsigned j) {
+      const Vec<2> rij = ri - toVec(pos[j]);
+      const float r2 = dot(rij, rij);
+      if (r2 >= a.support2 || static_cast<int>(j) == i) return;
+      const float4 vj4 = vrp[j];
+      const bool fluidJ = isFluid(vj4.z);
+      if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
+      ++count;
+      const float F = a.kern.F(sqrtf(r2));
+      const Vec<2> vij = vi - Vec<2>{{vj4.x, vj4.y}};
+      if (!fluidI) {
+        out.drho += boundaryDensityRate(p, rij, F, vij);
+        return;
+      }
+      const float rhoJ = fabsf(vj4.z);
+      addFluidPair(p, rij, r2, F, vij, rhoI, rhoJ, pTermI, vj4.w, out);
+      if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
+    });
+    const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
+    if (!Second) {
+      a.acc[i] = toF2(acc);
+      a.drho[i] = out.drho;
+      if (fluidI) {
+        maxAcc2 = dot(acc, acc);
+        maxVisc = out.maxViscTerm;
+      }
+      maxSpeed2 = dot(vi, vi);
+    } else {
+      Vec<2> r = toVec(a.statePos[i]);
+      const float4 s = a.stateVrp[i];
+      Vec<2> v{{s.x, s.y}};
+      float rho = fabsf(s.z);
+      if (fluidI) {
+        correctFluid(a.dt, r, v, rho, vi, acc, out.drho);
+      } else {
+        const PartMotion<2>& m = a.toEnd[a.meta[i] >> 2];
+        correctBoundary(a.dt, r, v, rho, out.drho, m.delta, m.vel, p.rho0);
+      }
+      a.statePos[i] = toF2(r);
+      a.stateVrp[i] = make_float4(v[0], v[1], signedRho(rho, fluidI), 0.f);
+    }
+  }
+  commitBlock(fmaxf(maxAcc2, 0.f), fmaxf(maxVisc, 0.f), fmaxf(maxSpeed2, 0.f), count, a.maxima, !Second,
+              Second ? &a.maxima->count2 : &a.maxima->count1);
+}
+
+// 5. Predictor to t + dt/2, with P/rho^2 of the predicted state for the second evaluation.
+__global__ void __launch_bounds__(kBlock) predictKernel(int n, float dt, float rho0, float B, const float2* __restrict__ pos,
+                                                        const float4* __restrict__ vrp, const unsigned* __restrict__ meta,
+                                                        const float2* __restrict__ acc, const float* __restrict__ drho,
+                                                        const PartMotion<2>* __restrict__ toHalf, float2* __restrict__ posStar,
+                                                        float4* __restrict__ vrpStar, DeviceMaxima* m) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i == 0) m->count2 = 0;  // the second evaluation (next kernel) counts from zero
+  if (i >= n) return;
+  const Vec<2> r = toVec(pos[i]);
+  const float4 s = vrp[i];
+  const Vec<2> v{{s.x, s.y}};
+  const float rho = fabsf(s.z);
+  const unsigned mt = meta[i];
+  const bool fluid = (mt & kTypeMask) == kParticleFluid;
+  Vec<2> rStar, vStar;
+  float rhoStar;
+  if (fluid) {
+    predictFluid(dt, r, v, rho, toVec(acc[i]), drho[i], rStar, vStar, rhoStar);
+  } else {
+    const PartMotion<2>& mo = toHalf[mt >> 2];
+    predictBoundary(dt, r, rho, drho[i], mo.delta, mo.vel, rho0, rStar, vStar, rhoStar);
+  }
+  posStar[i] = toF2(rStar);
+  vrpStar[i] = make_float4(vStar[0], vStar[1], signedRho(rhoStar, fluid), pressureTerm(rhoStar, rho0, B));
+}
+
+__global__ void probeKernel(int* out) { *out = 42; }
+
+}  // namespace sph::cuda

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# sphflume's exit codes and messages, as a user meets them.
+set -u
+sphflume=$1 scenes=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+expect() {  # expect CODE MESSAGE-FRAGMENT -- command...
+  local code=$1 fragment=$2; shift 3
+  "$@" >"$tmp/out" 2>"$tmp/err"
+  local got=$?
+  if [ "$got" != "$code" ] || ! grep -qF -- "$fragment" "$tmp/out" "$tmp/err"; then
+    echo "FAIL: '$*' gave exit $got (expected $code), output:"; cat "$tmp/out" "$tmp/err"; fail=1
+  else
+    echo "ok: exit $code for $*"
+  fi
+}
+expect 2 "usage:" -- "$sphflume"
+expect 2 "unknown command 'fly'" -- "$sphflume" fly "$scenes/dam_break.json"
+expect 2 "cannot be opened" -- "$sphflume" check /no/such.json
+expect 2 "did you mean 'kernel'" -- "$sphflume" check "$scenes/dam_break.json" --set physics.kernal=cubic
+expect 2 "--backend must be cpu, cuda or auto" -- "$sphflume" run "$scenes/dam_break.json" --backend gpu --out "$tmp/x"
+expect 0 "particles 2231" -- "$sphflume" check "$scenes/dam_break.json"
+if ! "$sphflume" run "$scenes/dam_break.json" --backend cuda --set run.end_time=0.001 --set run.output_interval=0.001 --out "$tmp/c" >"$tmp/out" 2>&1; then
+  grep -q "backend unavailable" "$tmp/out" || { echo "FAIL: cuda without GPU"; cat "$tmp/out"; fail=1; }
+fi
+# Deliberately unstable: the speed of sound far too low. Exit 4, message naming the cause,
+# and the samples up to the stop are written.
+expect 4 "run stopped at t =" -- "$sphflume" run "$scenes/dam_break.json" --set physics.c0_coefficient=1 --set physics.alpha=0 --out "$tmp/u"
+grep -q '"status": "unstable"' "$tmp/u/summary.json" || { echo "FAIL: no unstable summary"; fail=1; }
+[ "$(wc -l <"$tmp/u/gauges.csv")" -gt 2 ] || { echo "FAIL: samples before the stop were lost"; fail=1; }
+# A short real run writes the summary and the gauge table.
+expect 0 "results in" -- "$sphflume" run "$scenes/dam_break.json" --backend cpu --set run.end_time=0.02 --out "$tmp/r"
+for key in backend device particles fluid_particles steps sim_time wall_s particle_steps_per_s mass_initial mass_final; do
+  grep -q "\"$key\"" "$tmp/r/summary.json" || { echo "FAIL: summary lacks $key"; fail=1; }
+done
+head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
+expect 5 "cannot create output folder" -- "$sphflume" run "$scenes/dam_break.json" --set run.end_time=0.01 --out /proc/nope
+exit $fail

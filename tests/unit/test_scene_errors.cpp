@@ -1,0 +1,91 @@
+// Every bad scene gets a message that names the field and the fix.
+#include <gtest/gtest.h>
+
+#include "sphflume/generate.hpp"
+#include "sphflume/scene.hpp"
+
+namespace {
+
+using namespace sph;
+
+const char* kGood = R"json({
+  "name": "tank", "dp": 0.02,
+  "domain": {"min": [0, 0], "max": [1, 0.8]},
+  "fluid": [{"name": "water", "box": {"min": [0, 0], "max": [0.5, 0.4]}}],
+  "solids": [{"name": "tank", "tank": {"min": [0, 0], "max": [1, 0.8]}},
+             {"name": "plate", "plate": {"from": [0.6, 0.2], "to": [0.9, 0.2], "thickness": 0.04}},
+             {"name": "piston", "box": {"min": [0.0, 0.5], "max": [0.1, 0.6]}, "motion": {"x": "0.01*sin(t)"}}],
+  "gauges": [{"name": "g1", "x": 0.3}],
+  "probes": [{"name": "p1", "point": [0.3, 0.1]}]
+})json";
+
+std::string messageFor(const std::vector<std::string>& sets, const std::string& text = kGood) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parseOverride(s));
+  try {
+    const Scene sc = readSceneText(text, o, "test.json");
+    generateParticles(sc);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+void expectMessage(const std::vector<std::string>& sets, const std::string& fragment) {
+  const std::string m = messageFor(sets);
+  EXPECT_NE(m.find(fragment), std::string::npos) << "got: " << m;
+}
+
+TEST(SceneErrors, GoodSceneIsAccepted) { EXPECT_EQ(messageFor({}), "(no error)"); }
+
+TEST(SceneErrors, WrongType) { expectMessage({"dp=\"fine\""}, "scene field 'dp' must be a number, got a string"); }
+TEST(SceneErrors, NegativeDp) { expectMessage({"dp=-0.01"}, "scene field 'dp' must be positive, got -0.01"); }
+TEST(SceneErrors, DpTooCoarseForDomain) { expectMessage({"dp=0.5"}, "'dp' = 0.5 is too coarse"); }
+TEST(SceneErrors, TypoInKeySuggestsTheKnownName) {
+  expectMessage({"physics.kernal=\"cubic\""}, "'physics.kernal' is not a known key; did you mean 'kernel'?");
+}
+TEST(SceneErrors, UnknownKernel) { expectMessage({"physics.kernel=gauss"}, "must be one of cubic|wendland, got \"gauss\""); }
+TEST(SceneErrors, FluidOutsideDomain) {
+  expectMessage({"fluid.0.box.max=[1.5, 0.4]"}, "'fluid.0 'water'' spans x 0..1.5");
+}
+TEST(SceneErrors, GaugeOutsideDomain) { expectMessage({"gauges.0.x=3"}, "'gauges.0.x' = 3 is outside the domain"); }
+TEST(SceneErrors, ProbeOutsideDomain) { expectMessage({"probes.0.point=[0.3, -1]"}, "'probes.0.point' [0.3, -1] is outside the domain"); }
+TEST(SceneErrors, SmoothingLengthOutOfRange) { expectMessage({"physics.h_over_dp=4"}, "'physics.h_over_dp' = 4 is outside [1, 2.5]"); }
+TEST(SceneErrors, BothSoundSpeedSettings) {
+  expectMessage({"physics.c0=30", "physics.c0_coefficient=10"}, "'physics.c0' and 'c0_coefficient' are both given");
+}
+TEST(SceneErrors, TankWallThinnerThanKernelSupport) {
+  expectMessage({"solids.0.tank.thickness=0.02"}, "is thinner than the kernel support 2h");
+}
+TEST(SceneErrors, PlateTooThinForTheLattice) { expectMessage({"solids.1.plate.thickness=0.01"}, "is less than 2 dp"); }
+TEST(SceneErrors, MovingSolidThinnerThanSupport) { expectMessage({"solids.2.box.max=[0.02, 0.6]"}, "moves but is thinner than the kernel support"); }
+TEST(SceneErrors, BadMotionFormula) { expectMessage({"solids.2.motion.x=\"0.1*sin(omega*t)\""}, "is not a valid formula of t"); }
+TEST(SceneErrors, DuplicateColumnNames) { expectMessage({"probes.0.name=g1"}, "'g1' is used twice"); }
+TEST(SceneErrors, FluidEntirelyInsideSolids) {
+  expectMessage({"fluid.0.box.min=[0.0, 0.5]", "fluid.0.box.max=[0.1, 0.6]"}, "yields no fluid particle");
+}
+TEST(SceneErrors, OverrideIndexOutOfRange) { expectMessage({"fluid.3.box.min=[0,0]"}, "needs an index 0..0"); }
+
+TEST(SceneErrors, InvalidJsonAndMissingFile) {
+  EXPECT_NE(messageFor({}, "{\"dp\": 0.1,,}").find("is not valid JSON"), std::string::npos);
+  try {
+    readScene("/no/such/scene.json");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be opened"), std::string::npos);
+  }
+}
+
+TEST(SceneErrors, MissingDomain) {
+  const std::string text = R"({"dp": 0.02, "fluid": [{"box": {"min": [0, 0], "max": [1, 1]}}]})";
+  EXPECT_NE(messageFor({}, text).find("scene field 'domain' is missing"), std::string::npos) << messageFor({}, text);
+}
+
+TEST(SceneErrors, OverrideSetsAValue) {
+  const Scene sc = readSceneText(kGood, {parseOverride("physics.kernel=cubic"), parseOverride("run.end_time=2.5")});
+  EXPECT_EQ(sc.physics.kernel, KernelKind::CubicSpline);
+  EXPECT_DOUBLE_EQ(sc.run.endTime, 2.5);
+  EXPECT_THROW(parseOverride("no-equals-sign"), SceneError);
+}
+
+}  // namespace
