@@ -20,8 +20,9 @@ struct CudaPhaseTimes {
 };
 
 // Phase timing is off by default (it adds a sync per step); the environment variable
-// SPHFLUME_CUDA_PHASES=1, set before the backend is made, switches it on.
-// Returns false when the backend is not the CUDA backend or timing is off.
+// SPHFLUME_CUDA_PHASES=1, set before the backend is made, or cudaSetPhaseTiming switches it
+// on (and clears the sums). Both return false when the backend is not the CUDA backend.
+bool cudaSetPhaseTiming(Backend<2>& backend, bool on);
 bool cudaPhaseTimes(const Backend<2>& backend, CudaPhaseTimes& out);
 // Bytes of device memory the backend holds (all buffers, sort scratch and cell table).
 size_t cudaDeviceBytes(const Backend<2>& backend);

@@ -1,0 +1,426 @@
+// CUDA backend (2-D): the particle state lives on the GPU from upload() to download().
+// One step: bin + radix sort + gather (cell order), evaluation 1 with the dt maxima fused in,
+// one 48-byte device-to-host copy for StepMaxima, predictor, evaluation 2 with the corrector
+// fused in. The same stable order as the CPU's counting sort (CUB's radix sort is stable), so
+// both backends visit neighbours in the same order.
+#include <cub/device/device_radix_sort.cuh>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cuda_check.cuh"
+#include "cuda_kernels.cuh"
+#include "cuda_profile.hpp"
+#include "sphflume/cuda_backend.hpp"
+
+namespace sph {
+
+namespace cuda {
+namespace {
+
+std::string versionText(int v) { return std::to_string(v / 1000) + "." + std::to_string((v % 1000) / 10); }
+
+int blocksFor(int n) { return (n + kBlock - 1) / kBlock; }
+
+class CudaBackend final : public Backend<2> {
+ public:
+  explicit CudaBackend(const BackendConfig<2>& c) : cfg_(c) {
+    SPH_CUDA_CHECK(cudaSetDevice(0));
+    cudaDeviceProp prop{};
+    SPH_CUDA_CHECK(cudaGetDeviceProperties(&prop, 0));
+    int drv = 0;
+    SPH_CUDA_CHECK(cudaDriverGetVersion(&drv));
+    std::ostringstream s;
+    s << prop.name << " (compute capability " << prop.major << "." << prop.minor << ", " << prop.multiProcessorCount << " SMs, "
+      << (prop.totalGlobalMem >> 20) << " MiB, driver CUDA " << versionText(drv) << ")";
+    device_ = s.str();
+    SPH_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking));
+    SPH_CUDA_CHECK(cudaMallocHost(&hostMax_, sizeof(DeviceMaxima)));
+    std::memset(hostMax_, 0, sizeof(DeviceMaxima));
+    for (cudaEvent_t& e : ev_) SPH_CUDA_CHECK(cudaEventCreate(&e));
+    SPH_CUDA_CHECK(cudaEventCreateWithFlags(&done_, cudaEventDisableTiming));
+    const char* env = std::getenv("SPHFLUME_CUDA_PHASES");
+    timing_ = env && std::string(env) == "1";
+    numCells_ = cfg_.grid.numCells();
+    keyBits_ = 1;
+    while (keyBits_ < 32 && (1ull << keyBits_) < static_cast<unsigned long long>(numCells_)) ++keyBits_;
+  }
+
+  ~CudaBackend() override {
+    // No throwing here: a destructor may run while an earlier CUDA error unwinds.
+    freeBuffers();
+    for (cudaEvent_t e : ev_) cudaEventDestroy(e);
+    cudaEventDestroy(done_);
+    if (hostMax_) cudaFreeHost(hostMax_);
+    if (hostMotion_) cudaFreeHost(hostMotion_);
+    if (stream_) cudaStreamDestroy(stream_);
+  }
+
+  std::string name() const override { return "cuda"; }
+  std::string device() const override { return device_; }
+
+  void upload(const ParticleSet<2>& ps) override {
+    freeBuffers();
+    n_ = static_cast<int>(ps.size());
+    if (ps.size() > size_t(1) << 30) throw std::runtime_error("CUDA backend: more than 2^30 particles are not supported");
+    parts_ = std::max<size_t>(ps.partNames.size(), 1);
+    for (uint16_t p : ps.part) parts_ = std::max<size_t>(parts_, size_t(p) + 1);
+    allocate();
+
+    std::vector<float4> vrp(n_);
+    std::vector<unsigned> meta(n_), id(n_);
+    for (int i = 0; i < n_; ++i) {
+      const bool fluid = ps.type[i] == kParticleFluid;
+      vrp[i] = make_float4(ps.vel[i][0], ps.vel[i][1], fluid ? std::fabs(ps.rho[i]) : -std::fabs(ps.rho[i]), 0.f);
+      meta[i] = unsigned(ps.type[i]) | (unsigned(ps.part[i]) << 2);
+      id[i] = unsigned(i);
+    }
+    static_assert(sizeof(Vec<2>) == sizeof(float2), "Vec<2> must be two packed floats");
+    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.pos, ps.pos.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    lastEval_ = 0;
+  }
+
+  void download(ParticleSet<2>& ps) override {
+    if (size_t(n_) != ps.size()) throw std::runtime_error("CUDA backend: download into a particle set of another size");
+    std::vector<float2> pos(n_);
+    std::vector<float4> vrp(n_);
+    std::vector<unsigned> id(n_);
+    if (n_ > 0) {
+      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), s_.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), s_.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(id.data(), s_.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+    }
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    for (int k = 0; k < n_; ++k) {
+      const unsigned orig = id[k];
+      ps.pos[orig] = Vec<2>{{pos[k].x, pos[k].y}};
+      ps.vel[orig] = Vec<2>{{vrp[k].x, vrp[k].y}};
+      ps.rho[orig] = std::fabs(vrp[k].z);
+    }
+  }
+
+  StepMaxima beginStep() override {
+    StepMaxima m;
+    stepStart_ = std::chrono::steady_clock::now();
+    if (n_ == 0) return m;
+    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[0], stream_));
+    const float2 dmin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]);
+    const float2 dmax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
+    binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, cfg_.grid, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
+    SPH_CUDA_CHECK_LAUNCH("binKernel");
+    cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
+    size_t bytes = sortTempBytes_;
+    SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(sortTemp_, bytes, keys, vals, n_, 0, keyBits_, stream_));
+    // Gather the state into the predicted-state buffers (free at this point), then swap.
+    gatherKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, numCells_, keys.Current(), vals.Current(), s_.pos, s_.vrp, s_.meta, s_.id,
+                                                        star_.pos, star_.vrp, metaAlt_, idAlt_, cellStart_, cfg_.physics.rho0,
+                                                        cfg_.physics.B, cfg_.rhoMin, cfg_.rhoMax, dMax_);
+    SPH_CUDA_CHECK_LAUNCH("gatherKernel");
+    std::swap(s_.pos, star_.pos);
+    std::swap(s_.vrp, star_.vrp);
+    std::swap(s_.meta, metaAlt_);
+    std::swap(s_.id, idAlt_);
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[1], stream_));
+    evaluate<false>(s_.pos, s_.vrp, 0.f);
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[2], stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    lastEval_ = 1;
+
+    const DeviceMaxima& h = *hostMax_;
+    if (h.binFault) {
+      const unsigned long long key = ~h.binFault;
+      m.fault = ((key >> 32) & 1ull) ? Fault::NotFinite : Fault::LeftDomain;
+      m.faultParticle = long(key & 0xffffffffull);
+      return m;
+    }
+    float a2, visc, s2;
+    std::memcpy(&a2, &h.maxAcc2, 4);
+    std::memcpy(&visc, &h.maxVisc, 4);
+    std::memcpy(&s2, &h.maxSpeed2, 4);
+    m.maxAcc = std::sqrt(a2);
+    m.maxViscTerm = visc;
+    m.maxSpeed = std::sqrt(s2);
+    if (h.densityFault) {
+      m.fault = Fault::DensityOutOfRange;
+      m.faultParticle = long(~h.densityFault & 0xffffffffull);
+    }
+    return m;
+  }
+
+  void finishStep(float dt, const std::vector<PartMotion<2>>& toHalf, const std::vector<PartMotion<2>>& toEnd) override {
+    if (n_ == 0) return;
+    if (toHalf.size() < parts_ || toEnd.size() < parts_)
+      throw std::runtime_error("CUDA backend: finishStep needs one motion per part (" + std::to_string(parts_) + ")");
+    // The pinned staging area is free again: the last copy out of it finished before the
+    // maxima copy of beginStep() completed.
+    std::memcpy(hostMotion_, toHalf.data(), sizeof(PartMotion<2>) * parts_);
+    std::memcpy(hostMotion_ + parts_, toEnd.data(), sizeof(PartMotion<2>) * parts_);
+    SPH_CUDA_CHECK(cudaMemcpyAsync(motion_, hostMotion_, sizeof(PartMotion<2>) * 2 * parts_, cudaMemcpyHostToDevice, stream_));
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[3], stream_));
+    predictKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, dt, cfg_.physics.rho0, cfg_.physics.B, s_.pos, s_.vrp, s_.meta, acc_, drho_,
+                                                         motion_, star_.pos, star_.vrp, dMax_);
+    SPH_CUDA_CHECK_LAUNCH("predictKernel");
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[4], stream_));
+    evaluate<true>(star_.pos, star_.vrp, dt);
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[5], stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaEventRecord(done_, stream_));
+    lastEval_ = 2;
+    countFresh_ = false;
+    if (timing_) {
+      SPH_CUDA_CHECK(cudaEventSynchronize(done_));
+      countFresh_ = true;
+      float ms[4];
+      SPH_CUDA_CHECK(cudaEventElapsedTime(&ms[0], ev_[0], ev_[1]));
+      SPH_CUDA_CHECK(cudaEventElapsedTime(&ms[1], ev_[1], ev_[2]));
+      SPH_CUDA_CHECK(cudaEventElapsedTime(&ms[2], ev_[3], ev_[4]));
+      SPH_CUDA_CHECK(cudaEventElapsedTime(&ms[3], ev_[4], ev_[5]));
+      phases_.sortMs += ms[0];
+      phases_.eval1Ms += ms[1];
+      phases_.predictMs += ms[2];
+      phases_.eval2Ms += ms[3];
+      phases_.stepWallMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stepStart_).count();
+      ++phases_.steps;
+    }
+  }
+
+  double lastInteractions() const override {
+    if (lastEval_ == 2 && !countFresh_) {
+      SPH_CUDA_CHECK(cudaEventSynchronize(done_));
+      countFresh_ = true;
+    }
+    if (lastEval_ == 0) return 0.0;
+    return double(lastEval_ == 1 ? hostMax_->count1 : hostMax_->count2);
+  }
+
+  bool phaseTimes(CudaPhaseTimes& out) const {
+    out = phases_;
+    return timing_;
+  }
+  size_t deviceBytes() const { return deviceBytes_; }
+  void setPhaseTiming(bool on) {
+    timing_ = on;
+    phases_ = CudaPhaseTimes{};
+  }
+
+ private:
+  struct Arrays {
+    float2* pos = nullptr;
+    float4* vrp = nullptr;
+    unsigned* meta = nullptr;
+    unsigned* id = nullptr;
+  };
+
+  template <class T>
+  T* alloc(size_t count) {
+    void* p = nullptr;
+    const size_t bytes = std::max<size_t>(count, 1) * sizeof(T);
+    const cudaError_t e = cudaMalloc(&p, bytes);
+    if (e != cudaSuccess) {
+      cudaGetLastError();  // clear it: the backend stays usable for a smaller scene
+      size_t freeB = 0, totalB = 0;
+      cudaMemGetInfo(&freeB, &totalB);
+      std::ostringstream s;
+      s << "CUDA backend: out of device memory for " << n_ << " particles (asked for " << (bytes >> 20) << " MiB more after "
+        << (deviceBytes_ >> 20) << " MiB; " << (freeB >> 20) << " of " << (totalB >> 20) << " MiB free on " << device_
+        << ", " << cudaGetErrorString(e) << "). Use a coarser dp or --backend cpu";
+      throw std::runtime_error(s.str());
+    }
+    buffers_.push_back(p);
+    deviceBytes_ += bytes;
+    return static_cast<T*>(p);
+  }
+
+  void allocate() {
+    const size_t n = size_t(n_);
+    s_.pos = alloc<float2>(n);
+    s_.vrp = alloc<float4>(n);
+    s_.meta = alloc<unsigned>(n);
+    s_.id = alloc<unsigned>(n);
+    star_.pos = alloc<float2>(n);
+    star_.vrp = alloc<float4>(n);
+    metaAlt_ = alloc<unsigned>(n);
+    idAlt_ = alloc<unsigned>(n);
+    acc_ = alloc<float2>(n);
+    drho_ = alloc<float>(n);
+    for (int b = 0; b < 2; ++b) {
+      keys_[b] = alloc<unsigned>(n);
+      vals_[b] = alloc<unsigned>(n);
+    }
+    cellStart_ = alloc<unsigned>(size_t(numCells_) + 1);
+    dMax_ = alloc<DeviceMaxima>(1);
+    motion_ = alloc<PartMotion<2>>(2 * parts_);
+    SPH_CUDA_CHECK(cudaMallocHost(&hostMotion_, sizeof(PartMotion<2>) * 2 * parts_));
+    cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
+    sortTempBytes_ = 0;
+    SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, sortTempBytes_, keys, vals, n_, 0, keyBits_, stream_));
+    sortTemp_ = alloc<unsigned char>(sortTempBytes_);
+  }
+
+  void freeBuffers() {
+    for (void* p : buffers_) cudaFree(p);
+    buffers_.clear();
+    deviceBytes_ = 0;
+    if (hostMotion_) cudaFreeHost(hostMotion_);
+    hostMotion_ = nullptr;
+    s_ = Arrays{};
+    star_ = Arrays{};
+  }
+
+  template <bool Second>
+  void evaluate(const float2* pos, const float4* vrp, float dt) {
+    if (cfg_.kernel == KernelKind::WendlandC2) {
+      dispatchDelta<WendlandC2<2>, Second>(pos, vrp, dt);
+    } else {
+      dispatchDelta<CubicSpline<2>, Second>(pos, vrp, dt);
+    }
+  }
+  template <class K, bool Second>
+  void dispatchDelta(const float2* pos, const float4* vrp, float dt) {
+    if (cfg_.deltaSph) {
+      launch<K, true, Second>(pos, vrp, dt);
+    } else {
+      launch<K, false, Second>(pos, vrp, dt);
+    }
+  }
+  template <class K, bool Delta, bool Second>
+  void launch(const float2* pos, const float4* vrp, float dt) {
+    const PhysicsParams<2>& p = cfg_.physics;
+    EvalArgs<K> a{};
+    a.n = n_;
+    a.kern = K::make(p.h);
+    a.support2 = 4.f * p.h * p.h;
+    a.grid = cfg_.grid;
+    a.phys = p;
+    a.cellStart = cellStart_;
+    a.pos = pos;
+    a.vrp = vrp;
+    a.acc = acc_;
+    a.drho = drho_;
+    a.statePos = s_.pos;
+    a.stateVrp = s_.vrp;
+    a.meta = s_.meta;
+    a.toEnd = motion_ + parts_;
+    a.dt = dt;
+    a.maxima = dMax_;
+    interactKernel<K, Delta, Second><<<blocksFor(n_), kBlock, 0, stream_>>>(a);
+    SPH_CUDA_CHECK_LAUNCH("interactKernel");
+  }
+
+  BackendConfig<2> cfg_;
+  std::string device_;
+  cudaStream_t stream_ = nullptr;
+  int n_ = 0;
+  size_t parts_ = 1;
+  int numCells_ = 0, keyBits_ = 1;
+  Arrays s_, star_;  // state at t^n and predicted state, both in cell order
+  unsigned *metaAlt_ = nullptr, *idAlt_ = nullptr;
+  float2* acc_ = nullptr;
+  float* drho_ = nullptr;
+  unsigned* keys_[2] = {nullptr, nullptr};
+  unsigned* vals_[2] = {nullptr, nullptr};
+  unsigned* cellStart_ = nullptr;
+  void* sortTemp_ = nullptr;
+  size_t sortTempBytes_ = 0;
+  DeviceMaxima* dMax_ = nullptr;
+  DeviceMaxima* hostMax_ = nullptr;  // pinned
+  PartMotion<2>* motion_ = nullptr;
+  PartMotion<2>* hostMotion_ = nullptr;  // pinned
+  std::vector<void*> buffers_;
+  size_t deviceBytes_ = 0;
+  int lastEval_ = 0;
+  mutable bool countFresh_ = true;
+  cudaEvent_t ev_[6] = {};
+  cudaEvent_t done_ = nullptr;
+  bool timing_ = false;
+  CudaPhaseTimes phases_;
+  std::chrono::steady_clock::time_point stepStart_;
+};
+
+}  // namespace
+}  // namespace cuda
+
+bool cudaUsable(std::string& why) {
+  int drv = 0;
+  cudaDriverGetVersion(&drv);
+  int count = 0;
+  const cudaError_t e = cudaGetDeviceCount(&count);
+  if (e != cudaSuccess || count == 0) {
+    cudaGetLastError();
+    if (drv == 0) {
+      why = "no NVIDIA driver is installed (no CUDA GPU can be used)";
+    } else if (e == cudaErrorInsufficientDriver) {
+      why = "the NVIDIA driver supports CUDA " + cuda::versionText(drv) + " but this build's runtime is CUDA " +
+            cuda::versionText(CUDART_VERSION) + ": update the driver";
+    } else if (e == cudaErrorNoDevice || count == 0) {
+      why = "no CUDA GPU was found";
+    } else {
+      why = std::string("CUDA could not be initialised (") + cudaGetErrorName(e) + ": " + cudaGetErrorString(e) + ")";
+    }
+    return false;
+  }
+  cudaDeviceProp prop{};
+  if (cudaGetDeviceProperties(&prop, 0) != cudaSuccess) {
+    cudaGetLastError();
+    why = "the properties of CUDA device 0 cannot be read";
+    return false;
+  }
+  if (prop.major < 9) {
+    why = std::string(prop.name) + " has compute capability " + std::to_string(prop.major) + "." + std::to_string(prop.minor) +
+          "; this build's CUDA backend needs 9.0 (Hopper) or newer";
+    return false;
+  }
+  // Run one tiny kernel: proves the device, the driver and the embedded code all work.
+  int* d = nullptr;
+  int h = 0;
+  cudaError_t r = cudaSetDevice(0);
+  if (r == cudaSuccess) r = cudaMalloc(&d, sizeof(int));
+  if (r == cudaSuccess) {
+    cuda::probeKernel<<<1, 1>>>(d);
+    r = cudaGetLastError();
+  }
+  if (r == cudaSuccess) r = cudaMemcpy(&h, d, sizeof(int), cudaMemcpyDeviceToHost);
+  if (d) cudaFree(d);
+  if (r != cudaSuccess || h != 42) {
+    cudaGetLastError();
+    why = std::string("a test kernel failed on ") + prop.name + " (" + (r != cudaSuccess ? cudaGetErrorString(r) : "wrong result") + ")";
+    return false;
+  }
+  why = std::string(prop.name) + " (compute capability " + std::to_string(prop.major) + "." + std::to_string(prop.minor) + ")";
+  return true;
+}
+
+std::unique_ptr<Backend<2>> makeCudaBackend(const BackendConfig<2>& config) {
+  std::string why;
+  if (!cudaUsable(why)) throw std::runtime_error("CUDA backend unavailable: " + why + "; use --backend cpu");
+  return std::make_unique<cuda::CudaBackend>(config);
+}
+
+bool cudaPhaseTimes(const Backend<2>& backend, CudaPhaseTimes& out) {
+  const auto* b = dynamic_cast<const cuda::CudaBackend*>(&backend);
+  return b && b->phaseTimes(out);
+}
+
+bool cudaSetPhaseTiming(Backend<2>& backend, bool on) {
+  auto* b = dynamic_cast<cuda::CudaBackend*>(&backend);
+  if (b) b->setPhaseTiming(on);
+  return b != nullptr;
+}
+
+size_t cudaDeviceBytes(const Backend<2>& backend) {
+  const auto* b = dynamic_cast<const cuda::CudaBackend*>(&backend);
+  return b ? b->deviceBytes() : 0;
+}
+
+}  // namespace sph

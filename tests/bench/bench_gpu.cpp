@@ -1,0 +1,97 @@
+// GPU speed benchmark (not a test), VALIDATION §6: particle-steps per second counting fluid
+// and boundary particles, full predictor-corrector steps (neighbour search, two force
+// evaluations, dt reduction, integration, the host's dt logic), 2-D, float32, Wendland,
+// h = sqrt(2) dp, delta-SPH (Fourtakas), artificial viscosity: the settings of the
+// DualSPHysics figures in NOTES_GPU.md.
+//   bench_gpu SCENES_DIR [million particles ...]   (default 0.25 1 4 16)
+// Prints one markdown row per case: the timed run (no phase timing), then the phase split
+// from a second, event-timed run of the same particles.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cuda_profile.hpp"
+#include "sphflume/cuda_backend.hpp"
+#include "sphflume/simulation.hpp"
+
+namespace {
+
+struct SceneInfo {
+  const char* name;
+  double fluidArea;  // m^2, to pick dp for a particle count
+};
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// Advances by about n steps; returns the steps taken.
+long advanceSteps(sph::Simulation& sim, long n, double dtGuess) {
+  const long s0 = sim.steps();
+  while (sim.steps() - s0 < n) sim.advanceTo(sim.time() + dtGuess * double(n - (sim.steps() - s0)));
+  return sim.steps() - s0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_gpu SCENES_DIR [million particles ...]\n");
+    return 2;
+  }
+  std::string why;
+  if (!sph::cudaUsable(why)) {
+    std::fprintf(stderr, "bench_gpu: no usable GPU: %s\n", why.c_str());
+    return 3;
+  }
+  const std::string dir = argv[1];
+  std::vector<double> millions;
+  for (int a = 2; a < argc; ++a) millions.push_back(std::atof(argv[a]));
+  if (millions.empty()) millions = {0.25, 1, 4, 16};
+  const SceneInfo scenes[] = {{"still_tank", 0.5}, {"dam_break", 0.125}};
+
+  std::printf("GPU: %s\n\n", why.c_str());
+  std::printf(
+      "| scene | particles | fluid | steps | wall s | particle-steps/s | interactions/s | pairs/particle | device B/particle | "
+      "sort | eval1+dt | predict | eval2+corr | host gap | setup s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const SceneInfo& si : scenes) {
+    for (double m : millions) {
+      const double dp = std::sqrt(si.fluidArea / (m * 1e6));
+      char dpText[64];
+      std::snprintf(dpText, sizeof dpText, "dp=%.9g", dp);
+      const double t0 = now();
+      const sph::Scene sc = sph::readScene(dir + "/" + si.name + ".json",
+                                           {sph::parseOverride(dpText), sph::parseOverride("physics.kernel=wendland"),
+                                            sph::parseOverride("physics.h_over_dp=1.4142135623730951"),
+                                            sph::parseOverride("physics.delta_sph.enabled=true"), sph::parseOverride("run.end_time=100"),
+                                            sph::parseOverride("run.gauge_interval=100"), sph::parseOverride("run.output_interval=100")});
+      sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0});
+      const double setup = now() - t0;
+      const double n = double(sim.particleCount());
+      const long want = std::max(60L, std::min(1000L, long(3e8 / n)));
+      // Warm-up: module load, first sort, allocation of CUB's scratch; and a dt estimate.
+      const long warm = advanceSteps(sim, 10, 0.2 * sim.constants().h / sim.constants().c0);
+      const double dtGuess = sim.time() / double(warm);
+      const double w0 = now();
+      const long steps = advanceSteps(sim, want, dtGuess);
+      const double wall = now() - w0;
+      const double pairs = sim.interactionsPerStep();
+      // Phase split: the same run continued with event timing on (adds a sync per step).
+      auto& backend = const_cast<sph::Backend<2>&>(sim.backend());
+      sph::cudaSetPhaseTiming(backend, true);
+      advanceSteps(sim, std::max(20L, want / 3), dtGuess);
+      sph::CudaPhaseTimes ph;
+      sph::cudaPhaseTimes(backend, ph);
+      sph::cudaSetPhaseTiming(backend, false);
+      const double per = 1000.0 / double(ph.steps);  // ms -> us per step
+      const double gpuSum = ph.sortMs + ph.eval1Ms + ph.predictMs + ph.eval2Ms;
+      std::printf("| %s | %.0f | %zu | %ld | %.3f | %.3g | %.3g | %.1f | %.1f | %.0f us | %.0f us | %.0f us | %.0f us | %.0f us | %.1f |\n",
+                  si.name, n, sim.fluidCount(), steps, wall, n * double(steps) / wall, 2.0 * pairs * double(steps) / wall, pairs / n,
+                  double(sph::cudaDeviceBytes(sim.backend())) / n, ph.sortMs * per, ph.eval1Ms * per, ph.predictMs * per,
+                  ph.eval2Ms * per, (ph.stepWallMs - gpuSum) * per, setup);
+      std::fflush(stdout);
+    }
+  }
+  return 0;
+}

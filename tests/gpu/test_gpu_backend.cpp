@@ -1,0 +1,311 @@
+// CUDA backend against the CPU backend (issue 3). Every GPU test skips when no usable GPU is
+// present (CI); the availability test runs everywhere.
+//
+// Tolerances (float32). Both backends sort particles into the same stable cell order and sum
+// the same terms in the same order, so they differ only by rounding: fused multiply-adds
+// placed differently by gcc and nvcc, and the last bit of a few operations. One evaluation
+// gathers ~25 neighbours, so a rate differs by ~25 x 6e-8 ~ 1.5e-6 relative to its largest
+// term (pressure gradient ~ g, continuity ~ rho0 |v| / h). The weakly compressible system is
+// stable, so such differences grow roughly linearly over n steps instead of exponentially
+// over a few hundred steps: after 300 steps ~ 300 x 1.5e-6 ~ 5e-4 relative in the rates,
+// i.e. well under 1e-3 dp in position, 1e-3 of the velocity scale sqrt(g d) and 1e-4 rho0
+// in density. The limits below take those bounds; the measured differences (printed) are
+// one to three orders of magnitude smaller. Neighbour-pair counts agree exactly unless a
+// pair sits within rounding of r = 2h, so they may differ by a handful.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "sphflume/cuda_backend.hpp"
+#include "sphflume/simulation.hpp"
+
+namespace {
+
+using namespace sph;
+
+#define SKIP_WITHOUT_GPU()                                  \
+  do {                                                      \
+    std::string why;                                        \
+    if (!cudaUsable(why)) GTEST_SKIP() << "no usable GPU: " << why; \
+  } while (0)
+
+Scene loadScene(const char* name, const std::vector<Override>& more = {}) {
+  return readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", more);
+}
+
+// The backend configuration exactly as Simulation builds it (core/src/simulation.cpp).
+BackendConfig<2> configFor(const Scene& sc, const RunConstants& k, const ParticleSet<2>& ps) {
+  BackendConfig<2> c{};
+  PhysicsParams<2>& p = c.physics;
+  p.rho0 = float(sc.physics.rho0);
+  p.B = float(k.B);
+  p.c0 = float(k.c0);
+  p.h = float(k.h);
+  p.eta2 = float(0.01 * k.h * k.h);
+  p.mass = float(k.mass);
+  p.alpha = float(sc.physics.alpha);
+  p.deltaHC0x2 = float(2.0 * sc.physics.deltaCoefficient * k.h * k.c0);
+  p.gravity = {0.f, float(-sc.physics.gravity)};
+  p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
+  c.kernel = sc.physics.kernel;
+  c.deltaSph = sc.physics.deltaSph;
+  c.domainMin = {float(sc.domainMin[0]), float(sc.domainMin[1])};
+  c.domainMax = {float(sc.domainMax[0]), float(sc.domainMax[1])};
+  c.rhoMin = float(0.5 * sc.physics.rho0);
+  c.rhoMax = float(1.5 * sc.physics.rho0);
+  double lo[2] = {sc.domainMin[0], sc.domainMin[1]}, hi[2] = {sc.domainMax[0], sc.domainMax[1]};
+  for (size_t i = 0; i < ps.size(); ++i)
+    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], double(ps.pos[i][d])), hi[d] = std::max(hi[d], double(ps.pos[i][d]));
+  const double cell = 2.0 * k.h * (1.0 + kNeighbourSkin);
+  c.grid.invCell = float(1.0 / cell);
+  for (int d = 0; d < 2; ++d) {
+    c.grid.origin[d] = float(lo[d] - cell);
+    c.grid.dims[d] = int(std::ceil((hi[d] - lo[d]) / cell)) + 3;
+  }
+  return c;
+}
+
+struct Diff {
+  double pos = 0, vel = 0, rho = 0;
+};
+
+Diff maxDiff(const ParticleSet<2>& a, const ParticleSet<2>& b) {
+  Diff d;
+  for (size_t i = 0; i < a.size(); ++i) {
+    for (int k = 0; k < 2; ++k) {
+      d.pos = std::max(d.pos, double(std::fabs(a.pos[i][k] - b.pos[i][k])));
+      d.vel = std::max(d.vel, double(std::fabs(a.vel[i][k] - b.vel[i][k])));
+    }
+    d.rho = std::max(d.rho, double(std::fabs(a.rho[i] - b.rho[i])));
+  }
+  return d;
+}
+
+double relDiff(double a, double b) { return std::fabs(a - b) / std::max({std::fabs(a), std::fabs(b), 1e-30}); }
+
+// Steps CPU and GPU backends side by side with the same dt (from the CPU's maxima, as
+// Simulation computes it), optionally moving the solids (part index >= first solid part)
+// sideways with x(t) = A sin(w t). Checks every step's maxima and pair count, and the state.
+void stepSideBySide(const Scene& sc, int steps, double amplitude) {
+  GeneratedScene g = generateParticles(sc);
+  const BackendConfig<2> cfg = configFor(sc, g.constants, g.particles);
+  auto cpu = makeCpuBackend<2>(cfg, 0);
+  auto gpu = makeCudaBackend(cfg);
+  cpu->upload(g.particles);
+  gpu->upload(g.particles);
+  const double h = g.constants.h, c0 = g.constants.c0, cfl = sc.physics.cfl, w = 2 * kPi * 2.0;
+  const size_t parts = g.particles.partNames.size();
+  auto motion = [&](double t0, double t1) {
+    std::vector<PartMotion<2>> m(parts, PartMotion<2>{zeroVec<2>(), zeroVec<2>()});
+    for (size_t p = sc.fluids.size(); p < parts; ++p) {
+      m[p].delta = {float(amplitude * (std::sin(w * t1) - std::sin(w * t0))), 0.f};
+      m[p].vel = {float(amplitude * w * std::cos(w * t1)), 0.f};
+    }
+    return m;
+  };
+  double t = 0.0, worstAcc = 0, worstVisc = 0, worstSpeed = 0, worstPairs = 0;
+  for (int s = 0; s < steps; ++s) {
+    const StepMaxima mc = cpu->beginStep();
+    const StepMaxima mg = gpu->beginStep();
+    ASSERT_EQ(mc.fault, Fault::None);
+    ASSERT_EQ(mg.fault, Fault::None) << "step " << s << " particle " << mg.faultParticle;
+    worstAcc = std::max(worstAcc, relDiff(mc.maxAcc, mg.maxAcc));
+    worstVisc = std::max(worstVisc, relDiff(mc.maxViscTerm, mg.maxViscTerm));
+    worstSpeed = std::max(worstSpeed, relDiff(mc.maxSpeed, mg.maxSpeed));
+    double dt = cfl * std::min(std::sqrt(h / std::max(mc.maxAcc, 1e-20f)), h / (c0 + h * mc.maxViscTerm));
+    if (mc.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / mc.maxSpeed);
+    const auto half = motion(t, t + 0.5 * dt), end = motion(t, t + dt);
+    cpu->finishStep(float(dt), half, end);
+    gpu->finishStep(float(dt), half, end);
+    t += dt;
+    const double pc = cpu->lastInteractions(), pg = gpu->lastInteractions();
+    ASSERT_GT(pc, 0.0);
+    worstPairs = std::max(worstPairs, std::fabs(pc - pg));
+  }
+  ParticleSet<2> a = g.particles, b = g.particles;
+  cpu->download(a);
+  gpu->download(b);
+  const Diff d = maxDiff(a, b);
+  const double dp = sc.dp, vScale = std::sqrt(sc.physics.gravity * g.constants.depth), rho0 = sc.physics.rho0;
+  std::printf("%s, %d steps to t = %.4f s, %zu particles: max |dx| = %.3g dp, |dv| = %.3g sqrt(gd), |drho| = %.3g rho0; "
+              "maxima rel. diff acc %.3g visc %.3g speed %.3g; pair counts differ by <= %.0f\n",
+              sc.name.c_str(), steps, t, a.size(), d.pos / dp, d.vel / vScale, d.rho / rho0, worstAcc, worstVisc, worstSpeed,
+              worstPairs);
+  EXPECT_LT(d.pos, 1e-3 * dp);
+  EXPECT_LT(d.vel, 1e-3 * vScale);
+  EXPECT_LT(d.rho, 1e-4 * rho0);
+  EXPECT_LT(worstAcc, 1e-3);
+  EXPECT_LT(worstVisc, 1e-2);  // a maximum over pairs: the arg-max pair can switch
+  EXPECT_LT(worstSpeed, 1e-3);
+  EXPECT_LE(worstPairs, 16.0);
+  // And the state stays on the GPU: a second download gives the same bits.
+  ParticleSet<2> c = g.particles;
+  gpu->download(c);
+  const Diff same = maxDiff(b, c);
+  EXPECT_EQ(same.pos, 0.0);
+}
+
+TEST(GpuAvailability, UnusableGpuIsAClearErrorAndAutoFallsBack) {
+  std::string why;
+  const bool usable = cudaUsable(why);
+  EXPECT_FALSE(why.empty());
+  std::printf("cudaUsable: %s (%s)\n", usable ? "yes" : "no", why.c_str());
+  const Scene sc = loadScene("still_tank");
+  GeneratedScene g = generateParticles(sc);
+  const BackendConfig<2> cfg = configFor(sc, g.constants, g.particles);
+  std::string reason;
+  auto b = makeBackend(BackendChoice{"auto", 1}, cfg, reason);
+  if (usable) {
+    EXPECT_EQ(b->name(), "cuda") << reason;
+  } else {
+    EXPECT_EQ(b->name(), "cpu");
+    EXPECT_NE(reason.find("auto picked cpu"), std::string::npos) << reason;
+    try {
+      makeCudaBackend(cfg);
+      ADD_FAILURE() << "makeCudaBackend did not throw without a usable GPU";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("--backend cpu"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(GpuParity, StillTank300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("still_tank"), 300, 0.0);
+}
+
+TEST(GpuParity, StillTankCubicSplineNoDelta300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("still_tank", {parseOverride("physics.kernel=cubic"), parseOverride("physics.delta_sph.enabled=false")}), 300,
+                 0.0);
+}
+
+TEST(GpuParity, DamBreak300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("dam_break"), 300, 0.0);
+}
+
+TEST(GpuParity, DamBreakShakenTank300Steps) {
+  SKIP_WITHOUT_GPU();
+  // The tank moves sideways 2 mm at 2 Hz: the moving-boundary path of predictor and corrector.
+  stepSideBySide(loadScene("dam_break"), 300, 0.002);
+}
+
+// Faults: the same kind and the same original particle index as the CPU backend.
+TEST(GpuParity, FaultsNameTheSameParticleAsTheCpu) {
+  SKIP_WITHOUT_GPU();
+  const Scene sc = loadScene("still_tank");
+  const GeneratedScene g0 = generateParticles(sc);
+  const BackendConfig<2> cfg = configFor(sc, g0.constants, g0.particles);
+  size_t fluidA = 0, fluidB = 0;
+  for (size_t i = 0; i < g0.particles.size(); ++i)
+    if (g0.particles.type[i] == kParticleFluid) fluidA = fluidA ? fluidA : i, fluidB = i;
+  ASSERT_GT(fluidB, fluidA);
+  struct Case {
+    const char* what;
+    Fault fault;
+    std::function<void(ParticleSet<2>&)> spoil;
+  };
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const Case cases[] = {
+      {"NaN velocity", Fault::NotFinite, [&](ParticleSet<2>& ps) { ps.vel[fluidB][1] = nan; }},
+      {"two NaN positions", Fault::NotFinite, [&](ParticleSet<2>& ps) { ps.pos[fluidB][0] = nan, ps.pos[fluidA][1] = nan; }},
+      {"fluid above the domain", Fault::LeftDomain, [&](ParticleSet<2>& ps) { ps.pos[fluidB][1] = 5.f; }},
+      {"density too high", Fault::DensityOutOfRange, [&](ParticleSet<2>& ps) { ps.rho[fluidB] = 2000.f; }},
+      {"two densities too low", Fault::DensityOutOfRange, [&](ParticleSet<2>& ps) { ps.rho[fluidB] = 100.f, ps.rho[fluidA + 7] = 100.f; }},
+  };
+  for (const Case& c : cases) {
+    ParticleSet<2> ps = g0.particles;
+    c.spoil(ps);
+    auto cpu = makeCpuBackend<2>(cfg, 0);
+    auto gpu = makeCudaBackend(cfg);
+    cpu->upload(ps);
+    gpu->upload(ps);
+    const StepMaxima mc = cpu->beginStep(), mg = gpu->beginStep();
+    EXPECT_EQ(mc.fault, c.fault) << c.what;
+    EXPECT_EQ(mg.fault, mc.fault) << c.what;
+    EXPECT_EQ(mg.faultParticle, mc.faultParticle) << c.what;
+  }
+}
+
+// Whole runs through Simulation (variable dt from each backend's own maxima).
+double frontPosition(const ParticleSet<2>& ps, double h) {
+  std::vector<size_t> fluid;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) fluid.push_back(i);
+  std::sort(fluid.begin(), fluid.end(), [&](size_t a, size_t b) { return ps.pos[a][0] > ps.pos[b][0]; });
+  const float r2 = float(4 * h * h);
+  for (size_t a : fluid) {
+    int near = 0;
+    for (size_t b : fluid) {
+      const Vec<2> d = ps.pos[a] - ps.pos[b];
+      near += (a != b && dot(d, d) < r2);
+      if (near >= 3) return ps.pos[a][0];
+    }
+  }
+  return 0.0;
+}
+
+TEST(GpuSimulation, StillTankStaysHydrostaticLikeTheCpu) {
+  SKIP_WITHOUT_GPU();
+  const Scene sc = loadScene("still_tank");
+  Simulation cpu(sc, BackendChoice{"cpu", 0}), gpu(sc, BackendChoice{"cuda", 0});
+  EXPECT_EQ(gpu.backend().name(), "cuda");
+  cpu.advanceTo(sc.run.endTime);
+  gpu.advanceTo(sc.run.endTime);
+  const double rho0g = sc.physics.rho0 * sc.physics.gravity, d = 0.5;
+  const auto& rc = cpu.samples().rows;
+  const auto& rg = gpu.samples().rows;
+  ASSERT_EQ(rc.size(), rg.size());
+  // Probe means over the last second against rho0 g (d - z) (VALIDATION §1, 1 % of the bed
+  // pressure) and against the CPU (0.2 % of the bed pressure: the runs differ by rounding
+  // only, but over ~7000 steps of a sloshing-free but acoustically noisy tank).
+  const size_t g0 = 1 + sc.gauges.size();
+  for (size_t p = 0; p < sc.probes.size(); ++p) {
+    double mc = 0, mg = 0;
+    int n = 0;
+    for (size_t r = 0; r < rc.size(); ++r) {
+      if (rc[r][0] < sc.run.endTime - 1.0) continue;
+      mc += rc[r][g0 + p], mg += rg[r][g0 + p], ++n;
+    }
+    mc /= n, mg /= n;
+    const double z = sc.probes[p].point[1];
+    std::printf("%s: cpu %.1f Pa, gpu %.1f Pa, rho0 g (d - z) = %.1f Pa\n", sc.probes[p].name.c_str(), mc, mg, rho0g * (d - z));
+    EXPECT_NEAR(mg, rho0g * (d - z), 0.01 * rho0g * d) << sc.probes[p].name;
+    EXPECT_NEAR(mg, mc, 0.002 * rho0g * d) << sc.probes[p].name;
+  }
+  for (size_t k = 1; k < g0; ++k) EXPECT_NEAR(rg.back()[k], d, 0.1 * sc.dp) << sc.gauges[k - 1].name;
+  EXPECT_EQ(gpu.fluidMass(), gpu.initialFluidMass());
+  std::printf("steps: cpu %ld, gpu %ld\n", cpu.steps(), gpu.steps());
+}
+
+TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
+  SKIP_WITHOUT_GPU();
+  const Scene sc = loadScene("dam_break");
+  const double a = 0.25, g = 9.81;
+  Simulation cpu(sc, BackendChoice{"cpu", 0}), gpu(sc, BackendChoice{"cuda", 0});
+  const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
+  const double Z[] = {1.11, 1.23, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00, 3.22, 3.44, 3.67};
+  const double shift = 0.175;
+  double sumRel = 0.0, worstVsCpu = 0.0;
+  for (size_t k = 0; k < std::size(T); ++k) {
+    const double t = (T[k] - shift) * std::sqrt(a / (2 * g));
+    cpu.advanceTo(t);
+    gpu.advanceTo(t);
+    const double zc = frontPosition(cpu.particles(), cpu.constants().h) / a;
+    const double zg = frontPosition(gpu.particles(), gpu.constants().h) / a;
+    sumRel += std::fabs(zg - Z[k]) / Z[k];
+    worstVsCpu = std::max(worstVsCpu, std::fabs(zg - zc));
+    std::printf("T %.2f  Z_exp %.2f  Z_cpu %.3f  Z_gpu %.3f\n", T[k], Z[k], zc, zg);
+  }
+  EXPECT_LE(sumRel / std::size(T), 0.05);
+  // The front is the x of one particle, so rounding differences that grow over ~3000 steps
+  // of a violent flow can move it by a particle spacing or two: allow 3 dp.
+  EXPECT_LE(worstVsCpu * a, 3 * sc.dp);
+  EXPECT_EQ(gpu.fluidMass(), gpu.initialFluidMass());
+}
+
+}  // namespace
