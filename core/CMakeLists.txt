@@ -1,5 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(sphflume_core STATIC
   src/cpu_backend.cpp
@@ -8,9 +9,11 @@ add_library(sphflume_core STATIC
   src/generate.cpp
   src/scene_reader.cpp
   src/shapes.cpp
+  src/wave_theory.cpp
+  src/wave_analysis.cpp
   src/simulation.cpp)
 target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 set_target_properties(sphflume_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(sphflume_core PRIVATE -Wall -Wextra)
 if(SPHFLUME_NATIVE)

@@ -1,6 +1,6 @@
 // Multi-threaded CPU backend. Each particle gathers from its neighbours (no write
-// conflicts, no atomics), with a static schedule: results are bit-identical for a fixed
-// thread count, and in fact for any thread count since no sum crosses threads.
+// conflicts, no atomics) and no sum crosses threads, so results are bit-identical for any
+// thread count and schedule.
 #include <omp.h>
 
 #include <algorithm>
@@ -82,6 +82,16 @@ class CpuBackend final : public Backend<D> {
     }
   }
 
+  void damp(float xStart, float xEnd, float strength, float dt) override {
+    const long n = long(pos_.size());
+    const float invLength = 1.f / (xEnd - xStart);
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] != kParticleFluid) continue;
+      vel_[i] = dampingFactor(pos_[i][0], xStart, invLength, strength, dt) * vel_[i];
+    }
+  }
+
   double lastInteractions() const override {
     return std::accumulate(interactions_.begin(), interactions_.end(), 0.0);
   }
@@ -150,7 +160,9 @@ class CpuBackend final : public Backend<D> {
         if (!(rho[i] >= cfg_.rhoMin && rho[i] <= cfg_.rhoMax)) densityFault = std::min(densityFault, i);
       }
       float maxAcc = 0.f, maxVisc = 0.f, maxSpeed = 0.f;
-#pragma omp for schedule(static)
+      // Dynamic chunks: a particle's sums never depend on which thread computes it, so the
+      // results stay bit-identical while a busy core no longer stalls the other.
+#pragma omp for schedule(dynamic, 256)
       for (long i = 0; i < n; ++i) {
         const Vec<D> ri = r[i], vi = v[i];
         const float rhoI = rho[i];

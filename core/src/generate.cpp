@@ -33,6 +33,21 @@ double hydrostaticDensity(const ColumnTops& tops, long column, long reach, doubl
   return sc.physics.rho0;  // no water within kernel reach: this solid starts unloaded
 }
 
+// A piston wave is computed for the depth the scene names; it must be the water's depth.
+void checkWaveDepths(const Scene& sc, const ColumnTops& tops, const ColumnTops& bottoms) {
+  for (size_t s = 0; s < sc.solids.size(); ++s) {
+    const Motion* m = sc.solids[s].motion.get();
+    if (!m || !m->wave) continue;
+    auto front = tops.upper_bound(long(std::floor(sc.solids[s].shape.boundsMax()[0] / sc.dp)));
+    if (front == tops.end())
+      throw SceneError("scene field 'solids." + std::to_string(s) + "' is a wavemaker with no water in front of it (at larger x)");
+    const double depth = front->second - bottoms.at(front->first);
+    if (std::fabs(depth - m->wave->wave.depth) > sc.dp)
+      throw SceneError("scene field 'solids." + std::to_string(s) + ".motion.wave.depth' = " + std::to_string(m->wave->wave.depth) +
+                       " m, but the water in front of the piston is " + std::to_string(depth) + " m deep; make them agree");
+  }
+}
+
 }  // namespace
 
 GeneratedScene generateParticles(const Scene& sc) {
@@ -80,6 +95,8 @@ GeneratedScene generateParticles(const Scene& sc) {
   if (tops.empty())
     throw SceneError("scene '" + sc.name + "' yields no fluid particle at dp = " + std::to_string(dp) +
                      ": the fluid regions lie inside solids or are smaller than dp");
+
+  checkWaveDepths(sc, tops, bottoms);
 
   RunConstants& k = out.constants;
   k.h = sc.h();

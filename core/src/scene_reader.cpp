@@ -270,6 +270,113 @@ void checkResolution(const Scene& sc) {
   }
 }
 
+std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s) {
+  FieldReader m(solid.raw("motion"), solid.at("motion"));
+  auto motion = std::make_shared<Motion>();
+  if (m.has("wave")) {
+    if (m.has("x") || m.has("z")) m.fail("wave", "and formulas x/z are both given; keep one");
+    FieldReader w(m.raw("wave"), m.at("wave"));
+    PistonWave pw;
+    pw.wave.height = w.positive("height");
+    pw.wave.period = w.positive("period");
+    pw.wave.depth = w.positive("depth");
+    pw.wave.gravity = sc.physics.gravity;
+    pw.rampTime = w.number("ramp", 2.0 * pw.wave.period);
+    if (pw.rampTime < 0.0) w.fail("ramp", "must not be negative");
+    pw.order = int(w.inRange("order", 1, 1, 2, "1: linear (Biesel), 2: with Madsen's second-order correction"));
+    if (!(sc.physics.gravity > 0.0)) w.fail("", "needs gravity > 0");
+    const double L = wavelength(pw.wave);
+    if (pw.wave.height > micheLimitHeight(pw.wave))
+      sc.warnings.push_back(w.at("height") + " = " + fmt(pw.wave.height) + " m exceeds Miche's breaking limit " +
+                            fmt(micheLimitHeight(pw.wave)) + " m (H/L <= 0.142 tanh kd, L = " + fmt(L) + " m): the wave will break");
+    if (pw.wave.height > mccowanLimitHeight(pw.wave))
+      sc.warnings.push_back(w.at("height") + " = " + fmt(pw.wave.height) + " m exceeds McCowan's limit 0.78 d = " +
+                            fmt(mccowanLimitHeight(pw.wave)) + " m: the wave will break");
+    const double reach = 0.5 * pw.stroke() + std::fabs(pw.secondOrderAmplitude());
+    const double behind = s.shape.boundsMin()[0] - sc.domainMin[0];
+    if (reach > behind + 1e-9)
+      w.fail("height", "needs a piston stroke S = " + fmt(pw.stroke()) + " m (Biesel), so the piston swings " + fmt(reach) +
+                           " m back, but there are only " + fmt(behind) + " m behind it inside the domain; move the piston (and the water) " +
+                           "downstream by " + fmt(reach - behind) + " m or lower the wave");
+    motion->x = [pw](double t) { return pw.displacement(t); };
+    motion->wave = pw;
+    return motion;
+  }
+  for (const char* axis : {"x", "z"}) {
+    if (!m.has(axis)) continue;
+    try {
+      Expression e = Expression::parse(m.string(axis));
+      (axis[0] == 'x' ? motion->x : motion->z) = [e](double t) { return e(t); };
+    } catch (const std::invalid_argument& e) {
+      m.fail(axis, std::string("is not a valid formula of t: ") + e.what());
+    }
+  }
+  return motion;
+}
+
+void readBreakwaters(FieldReader& r, Scene& sc) {
+  const json& list = r.listOrEmpty("breakwaters");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "breakwaters." + std::to_string(i);
+    FieldReader b(list[i], where);
+    Breakwater bw;
+    bw.name = b.string("name", "breakwater" + std::to_string(i + 1));
+    const json& rows = b.list("rows");
+    for (size_t k = 0; k < rows.size(); ++k) {
+      if (!rows[k].is_number()) b.fail("rows", "must be a list of x positions (m)");
+      bw.rows.push_back(rows[k].get<double>());
+    }
+    if (bw.rows.empty()) b.fail("rows", "is empty: give the x of each row");
+    bw.plateHeight = b.positive("plate_height");
+    bw.gap = b.positive("gap");
+    bw.thickness = b.positive("thickness");
+    bw.zBottom = b.number("z_bottom");
+    bw.zTop = b.number("z_top");
+    bw.runupGauges = b.boolean("runup_gauges", true);
+    if (bw.zTop < bw.zBottom + bw.plateHeight) b.fail("z_top", "leaves no room for one plate above z_bottom");
+    if (bw.gap < 3.0 * sc.dp - 1e-9)
+      b.fail("gap", "= " + fmt(bw.gap) + " m is narrower than 3 dp = " + fmt(3 * sc.dp) +
+                        " m: the flow through it cannot be resolved. Use dp <= " + fmt(bw.gap / 3.0));
+    if (bw.plateHeight < 2.0 * sc.dp - 1e-9)
+      b.fail("plate_height", "= " + fmt(bw.plateHeight) + " m is less than 2 dp: refine dp to at most " + fmt(bw.plateHeight / 2.0));
+    for (size_t k = 0; k < bw.rows.size(); ++k) {
+      int plate = 0;
+      for (double z = bw.zBottom; z + bw.plateHeight <= bw.zTop + 1e-9; z += bw.plateHeight + bw.gap) {
+        Solid s;
+        s.name = bw.name + "_row" + std::to_string(k + 1) + "_plate" + std::to_string(++plate);
+        s.shape.kind = Shape::Kind::Plate;
+        s.shape.from = {bw.rows[k], z};
+        s.shape.to = {bw.rows[k], z + bw.plateHeight};
+        s.shape.thickness = bw.thickness;
+        requireInside(s.shape, sc, where + " plate '" + s.name + "'");
+        sc.solids.push_back(std::move(s));
+      }
+      if (bw.runupGauges) sc.gauges.push_back({"runup_" + bw.name + "_row" + std::to_string(k + 1), bw.rows[k] - 0.5 * bw.thickness - 2.0 * sc.h()});
+    }
+    sc.breakwaters.push_back(std::move(bw));
+  }
+}
+
+void readDamping(FieldReader& r, Scene& sc) {
+  const json& list = r.listOrEmpty("damping");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = "damping." + std::to_string(i);
+    FieldReader d(list[i], where);
+    DampingZone z{d.string("name", "damping" + std::to_string(i + 1)), d.number("x_start"), d.number("x_end"), d.positive("strength")};
+    if (z.xEnd <= z.xStart) d.fail("x_end", "must be greater than x_start");
+    if (z.xStart < sc.domainMin[0] || z.xEnd > sc.domainMax[0]) d.fail("x_start", "the zone must lie inside the domain");
+    sc.damping.push_back(z);
+  }
+}
+
+void checkUniqueColumns(const Scene& sc) {
+  std::set<std::string> columns{"time"};
+  for (const Gauge& g : sc.gauges)
+    if (!columns.insert(g.name).second) throw SceneError("gauge name '" + g.name + "' is used twice or reserved; names must be unique");
+  for (const Probe& p : sc.probes)
+    if (!columns.insert(p.name).second) throw SceneError("probe name '" + p.name + "' is used twice or reserved; names must be unique");
+}
+
 const json kEmptyObject = json::object();
 
 Scene buildScene(const json& root, const std::string& source) {
@@ -316,22 +423,9 @@ Scene buildScene(const json& root, const std::string& source) {
     s.shape = readShape(f, where);
     if (s.shape.kind == Shape::Kind::Tank && s.shape.thickness == 0.0)
       s.shape.thickness = std::ceil(2.0 * sc.h() / sc.dp - 1e-9) * sc.dp;  // walls as thick as the kernel support
-    if (f.has("motion")) {
-      FieldReader m(f.raw("motion"), f.at("motion"));
-      auto motion = std::make_shared<Motion>();
-      for (const char* axis : {"x", "z"}) {
-        if (!m.has(axis)) continue;
-        try {
-          (axis[0] == 'x' ? motion->x : motion->z) = Expression::parse(m.string(axis));
-        } catch (const std::invalid_argument& e) {
-          m.fail(axis, std::string("is not a valid formula of t: ") + e.what());
-        }
-      }
-      s.motion = std::move(motion);
-    }
+    if (f.has("motion")) s.motion = readMotion(f, sc, s);
     sc.solids.push_back(std::move(s));
   }
-  std::set<std::string> columns;
   const json& gauges = r.listOrEmpty("gauges");
   for (size_t i = 0; i < gauges.size(); ++i) {
     const std::string where = "gauges." + std::to_string(i);
@@ -339,7 +433,6 @@ Scene buildScene(const json& root, const std::string& source) {
     Gauge gauge{g.string("name"), g.number("x")};
     if (gauge.x < sc.domainMin[0] || gauge.x > sc.domainMax[0])
       g.fail("x", "= " + fmt(gauge.x) + " is outside the domain (x " + fmt(sc.domainMin[0]) + ".." + fmt(sc.domainMax[0]) + ")");
-    if (!columns.insert(gauge.name).second || gauge.name == "time") g.fail("name", "'" + gauge.name + "' is used twice or reserved; names must be unique");
     sc.gauges.push_back(gauge);
   }
   const json& probes = r.listOrEmpty("probes");
@@ -350,9 +443,11 @@ Scene buildScene(const json& root, const std::string& source) {
     if (probe.point[0] < sc.domainMin[0] || probe.point[0] > sc.domainMax[0] || probe.point[1] < sc.domainMin[1] ||
         probe.point[1] > sc.domainMax[1])
       g.fail("point", "[" + fmt(probe.point[0]) + ", " + fmt(probe.point[1]) + "] is outside the domain");
-    if (!columns.insert(probe.name).second || probe.name == "time") g.fail("name", "'" + probe.name + "' is used twice or reserved; names must be unique");
     sc.probes.push_back(probe);
   }
+  readBreakwaters(r, sc);
+  readDamping(r, sc);
+  checkUniqueColumns(sc);
   checkResolution(sc);
   return sc;
 }

@@ -148,6 +148,7 @@ void Simulation::step(double target) {
     fail(collapsed);
   }
   backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
+  for (const DampingZone& z : scene_.damping) backend_->damp(float(z.xStart), float(z.xEnd), float(z.strength), float(dt));
   time_ += dt;
   ++steps_;
   particlesCurrent_ = false;

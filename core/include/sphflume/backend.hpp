@@ -2,6 +2,7 @@
 // The seam between the integrator and the hardware: a backend owns the particle state
 // (on the CPU or on a GPU) and performs the two force evaluations of each time step.
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,13 @@ class Backend {
   virtual StepMaxima beginStep() = 0;
   // Predictor (moving parts to their t + dt/2 pose), second evaluation, corrector (to t + dt).
   virtual void finishStep(float dt, const std::vector<PartMotion<D>>& toHalf, const std::vector<PartMotion<D>>& toEnd) = 0;
+
+  // Relaxes fluid velocities across a damping zone (dampingFactor); only scenes with
+  // damping zones call it.
+  virtual void damp(float xStart, float xEnd, float strength, float dt) {
+    (void)xStart, (void)xEnd, (void)strength, (void)dt;
+    throw std::runtime_error("damping zones are not available on the " + name() + " backend; use --backend cpu");
+  }
 
   // Neighbour pairs (i, j != i, r_ij < 2h) the last evaluation visited, for the speed report.
   virtual double lastInteractions() const = 0;

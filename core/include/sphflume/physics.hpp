@@ -118,6 +118,15 @@ SPH_HD void correctFluid(float dt, Vec<D>& r, Vec<D>& v, float& rho, const Vec<D
   rho = rho + dt * drhoStar;
 }
 
+// Damping zone: velocity factor exp(-beta dt), beta = strength * xi^2 rising from 0 at the
+// zone's start to strength at its end (xi = (x - xStart) / (xEnd - xStart), clamped to [0, 1]).
+SPH_HD float dampingFactor(float x, float xStart, float invLength, float strength, float dt) {
+  float xi = (x - xStart) * invLength;
+  if (xi <= 0.f) return 1.f;
+  xi = xi > 1.f ? 1.f : xi;
+  return expf(-strength * xi * xi * dt);
+}
+
 // Boundary density never drops below rho0: a wall must not suck fluid into itself.
 SPH_HD float clampBoundaryDensity(float rho, float rho0) { return rho < rho0 ? rho0 : rho; }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The scene model: everything a run needs, already validated. Built from JSON by readScene().
 #include <array>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -8,6 +10,7 @@
 
 #include "expression.hpp"
 #include "kernels.hpp"
+#include "wave_theory.hpp"
 
 namespace sph {
 
@@ -31,9 +34,12 @@ struct Shape {
   Point2 boundsMax() const;
 };
 
-// Prescribed motion of a solid: displacement from its initial position as formulas of t.
+// Prescribed motion of a solid: displacement from its initial position as functions of t,
+// from formulas in the scene or from a piston wave.
 struct Motion {
-  Expression x, z;
+  std::function<double(double)> x = [](double) { return 0.0; };
+  std::function<double(double)> z = [](double) { return 0.0; };
+  std::optional<PistonWave> wave;  // set when the motion is a piston wavemaker
 };
 
 struct FluidRegion {
@@ -55,6 +61,23 @@ struct Gauge {
 struct Probe {
   std::string name;
   Point2 point{};
+};
+
+// Fluid velocities relax towards zero across [xStart, xEnd]: the rate grows as the square of
+// the distance into the zone, up to strength (1/s) at xEnd and beyond.
+struct DampingZone {
+  std::string name;
+  double xStart = 0.0, xEnd = 0.0, strength = 0.0;
+};
+
+// Rows of vertically stacked plates (each plateHeight tall, gap apart, thickness across the
+// flow) between zBottom and zTop, one row at each x (the row's centre line). Every plate is a
+// solid of its own, named "<name>_row<r>_plate<p>" (r, p from 1; p from the bottom).
+struct Breakwater {
+  std::string name;
+  std::vector<double> rows;
+  double plateHeight = 0.0, gap = 0.0, thickness = 0.0, zBottom = 0.0, zTop = 0.0;
+  bool runupGauges = true;  // adds "runup_<name>_row<r>" gauges 2h upstream of each row
 };
 
 struct PhysicsSettings {
@@ -88,6 +111,9 @@ struct Scene {
   std::vector<Solid> solids;
   std::vector<Gauge> gauges;
   std::vector<Probe> probes;
+  std::vector<DampingZone> damping;
+  std::vector<Breakwater> breakwaters;
+  std::vector<std::string> warnings;  // physically doubtful but runnable (e.g. breaking waves)
   PhysicsSettings physics;
   RunSettings run;
 

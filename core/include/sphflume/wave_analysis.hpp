@@ -1,0 +1,35 @@
+#pragma once
+// Analysis of water-level time series: wave heights (zero up-crossing), harmonic amplitudes,
+// and incident/reflected separation with three gauges (Mansard & Funke 1980).
+#include <vector>
+
+namespace sph {
+
+struct WaveStatistics {
+  double meanLevel = 0.0;   // mean of the samples in the window (m)
+  double meanHeight = 0.0;  // mean crest-to-trough height of the whole waves in the window (m); NaN: none
+  double maxHeight = 0.0;   // largest of those heights (m); NaN: none
+  int waves = 0;            // whole waves (up-crossing to up-crossing) in the window
+  int samples = 0;          // finite samples in the window
+};
+
+// Samples with t0 <= t <= t1 (all when t1 <= t0) and a finite level are used. A wave runs
+// from one up-crossing of the mean level to the next; its height is its highest minus its
+// lowest sample.
+WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
+
+// Amplitude of the component at frequency n/period (n = 1, 2, ...) by a least-squares fit
+// of mean + cos + sin at the first and second harmonics over [t0, t1].
+double harmonicAmplitude(const std::vector<double>& t, const std::vector<double>& level, double period, int n, double t0,
+                         double t1);
+
+struct ReflectionAnalysis {
+  double incidentAmplitude, reflectedAmplitude, coefficient;  // at the fundamental frequency
+};
+
+// Mansard & Funke least squares: three gauges at x[0..2] (m, increasing towards the
+// absorber), wavenumber k, their level series sampled at the same times t, window [t0, t1].
+ReflectionAnalysis separateIncidentReflected(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
+                                             const std::vector<double>& x, double k, double period, double t0, double t1);
+
+}  // namespace sph
