@@ -21,12 +21,13 @@ endif()
 add_subdirectory(core)
 
 if(SPHFLUME_PLUGIN)
+  # Debian's ParaView is built with MPI: its VTK::mpi target names MPI::MPI_C, which must
+  # exist before anything links ParaView (libopenmpi-dev).
+  enable_language(C)
+  find_package(MPI QUIET COMPONENTS C)
   # With components: a bare find_package(ParaView) probes for Qt5 on Debian's paraview-dev.
   find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
   if(ParaView_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
-    # The plugin's filters use these VTK modules (they come with ParaView).
-    find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel
-      FiltersCore FiltersGeneral FiltersPoints)
     include(GNUInstallDirs)
     # plugin/paraview.plugin describes the SPHFlume plugin; plugin/CMakeLists.txt builds it
     # with the VTK modules plugin/source (the SPH Flume source) and filters/.
@@ -41,11 +42,15 @@ if(SPHFLUME_PLUGIN)
         message(FATAL_ERROR "ParaView lacks the module ${module} that the SPHFlume plugin needs")
       endif()
     endforeach()
+    # A plugin is a shared library (its VTK modules are static inside it).
+    set(sphflume_shared_libs_saved ${BUILD_SHARED_LIBS})
+    set(BUILD_SHARED_LIBS ON)
     paraview_plugin_build(
       RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
       LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
       LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
       PLUGINS ${sphflume_plugins})
+    set(BUILD_SHARED_LIBS ${sphflume_shared_libs_saved})
     message(STATUS "sph-flume: building the SPHFlume ParaView plugin (ParaView ${ParaView_VERSION})")
   endif()
 endif()

@@ -14,5 +14,5 @@ vtk_module_add_module(SPHFlume::Filters
     sphWaveStatistics.h)
 vtk_module_link(SPHFlume::Filters PRIVATE sphflume_core)
 vtk_module_include(SPHFlume::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-set_target_properties(SPHFlumeFilters PROPERTIES POSITION_INDEPENDENT_CODE ON)
+vtk_module_set_properties(SPHFlume::Filters POSITION_INDEPENDENT_CODE ON)
 paraview_add_server_manager_xmls(XMLS SPHFlumeFilters.xml)

@@ -103,8 +103,6 @@
 
       <Hints>
         <ShowInMenu category="SPH"/>
-        <View type="RenderView" port="0"/>
-        <View type="SpreadSheetView" port="1"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

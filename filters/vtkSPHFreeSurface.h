@@ -1,0 +1,112 @@
+/**
+ * @class   vtkSPHFreeSurface
+ * @brief   the free-surface line of 2-D SPH particles (x-z plane)
+ *
+ * The particles are interpolated onto a regular x-z grid with vtkSPHInterpolator and the
+ * scene's kernel (Wendland C2 or cubic spline, 2-D normalisation, smoothing length h):
+ * the Shepard sum sum_j (m_j / rho_j) W_ij of all particles is the volume fraction, and
+ * the Shepard-normalised fluid indicator is the fluid share (fluid / all). The free
+ * surface is the contour VolumeFraction = ContourValue (default 1/2, the level the wave
+ * gauges use) where the fluid share is at least MinimumFluidShare, which removes the
+ * outer edges of walls and dry wall faces.
+ *
+ * Output 0 (vtkPolyData): the free-surface polylines at (x, 0, z).
+ * Output 1 (vtkImageData): the grid (x-z plane, y = 0) with point arrays VolumeFraction
+ * and FluidShare, for probing and contouring the particles as a field.
+ *
+ * Array names, the fluid Type value and the SPH constants are settable (for other codes'
+ * particles); constants left at 0 come from the input's field data.
+ */
+
+#ifndef vtkSPHFreeSurface_h
+#define vtkSPHFreeSurface_h
+
+#include "SPHFlumeFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHFreeSurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSPHFreeSurface* New();
+  vtkTypeMacro(vtkSPHFreeSurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Grid spacing as a fraction of the smoothing length. Default 0.25.
+   */
+  vtkSetClampMacro(GridSpacingFactor, double, 0.01, 10.0);
+  vtkGetMacro(GridSpacingFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * The volume fraction of the surface. Default 0.5.
+   */
+  vtkSetClampMacro(ContourValue, double, 0.0, 1.0);
+  vtkGetMacro(ContourValue, double);
+  ///@}
+
+  ///@{
+  /**
+   * Keep the surface only where the fluid share is at least this. Default 0.5.
+   */
+  vtkSetClampMacro(MinimumFluidShare, double, 0.0, 1.0);
+  vtkGetMacro(MinimumFluidShare, double);
+  ///@}
+
+  ///@{
+  /**
+   * Point arrays: density and particle type. Defaults Density, Type.
+   */
+  vtkSetStringMacro(DensityArrayName);
+  vtkGetStringMacro(DensityArrayName);
+  vtkSetStringMacro(TypeArrayName);
+  vtkGetStringMacro(TypeArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
+   */
+  vtkSetMacro(FluidType, int);
+  vtkGetMacro(FluidType, int);
+  ///@}
+
+  ///@{
+  /**
+   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
+   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
+   */
+  vtkSetMacro(SmoothingLength, double);
+  vtkGetMacro(SmoothingLength, double);
+  vtkSetMacro(ParticleMass, double);
+  vtkGetMacro(ParticleMass, double);
+  vtkSetClampMacro(Kernel, int, 0, 2);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+protected:
+  vtkSPHFreeSurface();
+  ~vtkSPHFreeSurface() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double GridSpacingFactor;
+  double ContourValue;
+  double MinimumFluidShare;
+  char* DensityArrayName;
+  char* TypeArrayName;
+  int FluidType;
+  double SmoothingLength;
+  double ParticleMass;
+  int Kernel;
+
+private:
+  vtkSPHFreeSurface(const vtkSPHFreeSurface&) = delete;
+  void operator=(const vtkSPHFreeSurface&) = delete;
+};
+
+#endif

@@ -1,0 +1,131 @@
+/**
+ * @class   vtkSPHPlatePressure
+ * @brief   pressure over depth on the upstream and downstream faces of plates
+ *
+ * Selects boundary (non-fluid) particles, by part (PartNames: names from the input's
+ * PartNames field array or Part values; a trailing '*' matches a prefix) or by an x-z box
+ * (SelectByBox, Box = xmin xmax zmin zmax), and splits them into rows (groups separated in
+ * x by more than 1.5 dp) and plates (within a row, groups separated in z by more than
+ * 1.5 dp). Each plate has an upstream face (its smallest particle x minus dp/2) and a
+ * downstream face (largest x plus dp/2), from its lowest particle z - dp/2 to its highest
+ * + dp/2. Along each face the pressure is sampled every SampleSpacing with the core's
+ * probe (sph::GaugeIndex::probePressure: Shepard-normalised kernel interpolation) over
+ * the fluid particles on that face's side of the plate only, so thin plates do not mix
+ * the two sides.
+ *
+ * Output 0 (vtkPolyData): one polyline per face at (x_face, 0, z) with point arrays
+ * Pressure (Pa; 0 where no fluid is near) and Wet (1 where fluid is near), cell arrays
+ * Row, Plate, Face (0 upstream, 1 downstream).
+ * Output 1 (vtkTable): the profiles: row, plate, face, x, z, pressure (NaN where dry).
+ * Output 2 (vtkTable): per row: row, x_upstream, x_downstream, force_upstream,
+ * force_downstream, net_force: the integrals of pressure over the faces' depth (N per
+ * metre of width, trapezoidal, dry = 0) and net = upstream - downstream (positive pushes
+ * downstream, +x).
+ */
+
+#ifndef vtkSPHPlatePressure_h
+#define vtkSPHPlatePressure_h
+
+#include "SPHFlumeFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHPlatePressure : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkSPHPlatePressure* New();
+  vtkTypeMacro(vtkSPHPlatePressure, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Parts to use, separated by commas or spaces: names from the PartNames field array or
+   * Part values; "plate*" matches every part whose name starts with "plate".
+   */
+  vtkSetStringMacro(PartNames);
+  vtkGetStringMacro(PartNames);
+  ///@}
+
+  ///@{
+  /**
+   * Select by the box instead of by parts. Box: xmin xmax zmin zmax (m).
+   */
+  vtkSetMacro(SelectByBox, vtkTypeBool);
+  vtkGetMacro(SelectByBox, vtkTypeBool);
+  vtkBooleanMacro(SelectByBox, vtkTypeBool);
+  vtkSetVector4Macro(Box, double);
+  vtkGetVector4Macro(Box, double);
+  ///@}
+
+  ///@{
+  /**
+   * Distance between pressure samples along a face (m); 0: dp / 2.
+   */
+  vtkSetClampMacro(SampleSpacing, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SampleSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Point arrays: density, pressure, type, part. Defaults Density, Pressure, Type, Part.
+   */
+  vtkSetStringMacro(DensityArrayName);
+  vtkGetStringMacro(DensityArrayName);
+  vtkSetStringMacro(PressureArrayName);
+  vtkGetStringMacro(PressureArrayName);
+  vtkSetStringMacro(TypeArrayName);
+  vtkGetStringMacro(TypeArrayName);
+  vtkSetStringMacro(PartArrayName);
+  vtkGetStringMacro(PartArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
+   */
+  vtkSetMacro(FluidType, int);
+  vtkGetMacro(FluidType, int);
+  ///@}
+
+  ///@{
+  /**
+   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
+   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
+   */
+  vtkSetMacro(SmoothingLength, double);
+  vtkGetMacro(SmoothingLength, double);
+  vtkSetMacro(ParticleMass, double);
+  vtkGetMacro(ParticleMass, double);
+  vtkSetMacro(ParticleSpacing, double);
+  vtkGetMacro(ParticleSpacing, double);
+  vtkSetClampMacro(Kernel, int, 0, 2);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+protected:
+  vtkSPHPlatePressure();
+  ~vtkSPHPlatePressure() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* PartNames;
+  vtkTypeBool SelectByBox;
+  double Box[4];
+  double SampleSpacing;
+  char* DensityArrayName;
+  char* PressureArrayName;
+  char* TypeArrayName;
+  char* PartArrayName;
+  int FluidType;
+  double SmoothingLength;
+  double ParticleMass;
+  double ParticleSpacing;
+  int Kernel;
+
+private:
+  vtkSPHPlatePressure(const vtkSPHPlatePressure&) = delete;
+  void operator=(const vtkSPHPlatePressure&) = delete;
+};
+
+#endif

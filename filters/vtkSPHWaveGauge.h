@@ -1,0 +1,152 @@
+/**
+ * @class   vtkSPHWaveGauge
+ * @brief   water level at gauge positions from SPH particles, now or over all time steps
+ *
+ * The level at a gauge x is the core's sph::GaugeIndex::waterLevel: going up the vertical
+ * line x, the kernel-interpolated volume fraction of all particles first rises to 1/2
+ * (bed or water) and then drops below 1/2; that height is the level. The SPH Flume
+ * source's own gauge samples use the same function, so both agree to the last digit on
+ * the same particles.
+ *
+ * Gauges: the scene's (field arrays GaugeNames/GaugeX, when UseSceneGauges is on) and
+ * the x positions added with AddGaugePosition.
+ *
+ * Output 0 (vtkTable): column "time", then one level column per gauge (m). One row for
+ * the input's current time; with ComputeOverAllTimeSteps, one row per input time step
+ * (the hydrograph), gathered by walking the time steps (RequestUpdateExtent and
+ * CONTINUE_EXECUTING) in one update.
+ *
+ * Output 1 (vtkTable): per gauge the mean level and the wave heights by zero up-crossing
+ * of the mean level over [WindowStart, WindowEnd] (all rows when WindowEnd <= WindowStart):
+ * columns gauge, x, mean_level, mean_height (mean crest-to-trough height), max_height,
+ * waves, samples.
+ *
+ * Array names, the fluid Type value and the SPH constants are settable so that other
+ * codes' particles work (DualSPHysics: Rhop, Type with fluid = 3, SmoothingLength and
+ * ParticleMass given). Constants left at 0 come from the input's field data.
+ */
+
+#ifndef vtkSPHWaveGauge_h
+#define vtkSPHWaveGauge_h
+
+#include "SPHFlumeFiltersModule.h" // for export macro
+#include "vtkTableAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHWaveGauge : public vtkTableAlgorithm
+{
+public:
+  static vtkSPHWaveGauge* New();
+  vtkTypeMacro(vtkSPHWaveGauge, vtkTableAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Gauge x positions (m), in addition to the scene's gauges.
+   */
+  void AddGaugePosition(double x);
+  void RemoveAllGaugePositions();
+  ///@}
+
+  ///@{
+  /**
+   * Use the gauges the input's field data names (GaugeNames, GaugeX). Default on.
+   */
+  vtkSetMacro(UseSceneGauges, vtkTypeBool);
+  vtkGetMacro(UseSceneGauges, vtkTypeBool);
+  vtkBooleanMacro(UseSceneGauges, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Walk all input time steps and output the hydrograph. Default off.
+   */
+  vtkSetMacro(ComputeOverAllTimeSteps, vtkTypeBool);
+  vtkGetMacro(ComputeOverAllTimeSteps, vtkTypeBool);
+  vtkBooleanMacro(ComputeOverAllTimeSteps, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
+   * Time window (s) of the wave statistics; WindowEnd <= WindowStart uses all rows.
+   */
+  vtkSetMacro(WindowStart, double);
+  vtkGetMacro(WindowStart, double);
+  vtkSetMacro(WindowEnd, double);
+  vtkGetMacro(WindowEnd, double);
+  ///@}
+
+  ///@{
+  /**
+   * Vertical range of the level scan (m). When LevelZMax <= LevelZMin: the input's
+   * GaugeZMin/GaugeZMax field data (the core's range), else its z bounds widened by 2h.
+   */
+  vtkSetMacro(LevelZMin, double);
+  vtkGetMacro(LevelZMin, double);
+  vtkSetMacro(LevelZMax, double);
+  vtkGetMacro(LevelZMax, double);
+  ///@}
+
+  ///@{
+  /**
+   * Point arrays: density (kg/m^3) and particle type. Defaults Density, Type.
+   */
+  vtkSetStringMacro(DensityArrayName);
+  vtkGetStringMacro(DensityArrayName);
+  vtkSetStringMacro(TypeArrayName);
+  vtkGetStringMacro(TypeArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
+   */
+  vtkSetMacro(FluidType, int);
+  vtkGetMacro(FluidType, int);
+  ///@}
+
+  ///@{
+  /**
+   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
+   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
+   */
+  vtkSetMacro(SmoothingLength, double);
+  vtkGetMacro(SmoothingLength, double);
+  vtkSetMacro(ParticleMass, double);
+  vtkGetMacro(ParticleMass, double);
+  vtkSetClampMacro(Kernel, int, 0, 2);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+protected:
+  vtkSPHWaveGauge();
+  ~vtkSPHWaveGauge() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkTypeBool UseSceneGauges;
+  vtkTypeBool ComputeOverAllTimeSteps;
+  double WindowStart;
+  double WindowEnd;
+  double LevelZMin;
+  double LevelZMax;
+  char* DensityArrayName;
+  char* TypeArrayName;
+  int FluidType;
+  double SmoothingLength;
+  double ParticleMass;
+  int Kernel;
+
+private:
+  vtkSPHWaveGauge(const vtkSPHWaveGauge&) = delete;
+  void operator=(const vtkSPHWaveGauge&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
