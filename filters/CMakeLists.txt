@@ -8,10 +8,8 @@ vtk_module_add_module(SPHFlume::Filters
     vtkSPHPlatePressure
   SOURCES
     sphParticleData.cxx
-    sphWaveStatistics.cxx
   PRIVATE_HEADERS
-    sphParticleData.h
-    sphWaveStatistics.h)
+    sphParticleData.h)
 vtk_module_link(SPHFlume::Filters PRIVATE sphflume_core)
 vtk_module_include(SPHFlume::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 vtk_module_set_properties(SPHFlume::Filters POSITION_INDEPENDENT_CODE ON)

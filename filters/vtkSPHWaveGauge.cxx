@@ -1,7 +1,8 @@
 #include "vtkSPHWaveGauge.h"
 
 #include "sphParticleData.h"
-#include "sphWaveStatistics.h"
+
+#include "sphflume/wave_analysis.hpp"
 
 #include "vtkDoubleArray.h"
 #include "vtkInformation.h"
@@ -243,7 +244,7 @@ int vtkSPHWaveGauge::RequestData(
     {
       level.push_back(r[g + 1]);
     }
-    const sphvtk::WaveStatistics w = sphvtk::ComputeWaveStatistics(t, level, this->WindowStart, this->WindowEnd);
+    const sph::WaveStatistics w = sph::waveStatistics(t, level, this->WindowStart, this->WindowEnd);
     gauge->InsertNextValue(in.Names[g]);
     x->InsertNextValue(in.X[g]);
     meanLevel->InsertNextValue(w.meanLevel);

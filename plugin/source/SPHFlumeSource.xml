@@ -98,6 +98,19 @@
         <TimeRangeInformationHelper/>
       </DoubleVectorProperty>
 
+      <IntVectorProperty name="KeptFrames" command="GetNumberOfKeptFrames" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many frames are kept now.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RunStarts" command="GetNumberOfRunStarts" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many times the run was started from t = 0 in this configuration or before (a restart means a frame was recomputed).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SimulationTime" command="GetSimulationTime" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The simulated time the run has reached (s).</Documentation>
+      </DoubleVectorProperty>
+
       <OutputPort name="Particles" index="0"/>
       <OutputPort name="Gauges" index="1"/>
 

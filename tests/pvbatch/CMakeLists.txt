@@ -1,0 +1,42 @@
+# pvbatch-driven tests of the SPHFlume plugin (tests/CMakeLists.txt adds this folder when
+# the plugin target exists). Each script loads the plugin from the build tree.
+find_program(SPHFLUME_PVBATCH pvbatch)
+find_program(SPHFLUME_XVFB_RUN xvfb-run)
+if(NOT SPHFLUME_PVBATCH)
+  message(STATUS "sph-flume: pvbatch not found, no pvbatch tests")
+  return()
+endif()
+
+set(sphflume_pvbatch_data "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Folder holding dualsphysics-dambreak2d/ (other codes' particles for the filter tests)")
+
+function(sphflume_pvbatch_test name)
+  cmake_parse_arguments(arg "RENDER" "TIMEOUT" "" ${ARGN})
+  set(command "${SPHFLUME_PVBATCH}")
+  if(arg_RENDER)
+    if(NOT SPHFLUME_XVFB_RUN)
+      message(STATUS "sph-flume: xvfb-run not found, skipping ${name}")
+      return()
+    endif()
+    set(command "${SPHFLUME_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${SPHFLUME_PVBATCH}")
+  endif()
+  add_test(NAME pvbatch_${name}
+    COMMAND ${command} "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
+      --plugin "$<TARGET_FILE:SPHFlume>"
+      --source-dir "${PROJECT_SOURCE_DIR}"
+      --cli "$<TARGET_FILE:sphflume>"
+      --data "${sphflume_pvbatch_data}"
+      --out "${CMAKE_CURRENT_BINARY_DIR}/out_${name}")
+  if(NOT arg_TIMEOUT)
+    set(arg_TIMEOUT 120)
+  endif()
+  set_tests_properties(pvbatch_${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=2"
+    TIMEOUT ${arg_TIMEOUT}
+    SKIP_RETURN_CODE 77
+    LABELS pvbatch)
+endfunction()
+
+sphflume_pvbatch_test(plugin_loads)
+sphflume_pvbatch_test(time_steps)
+sphflume_pvbatch_test(arrays)

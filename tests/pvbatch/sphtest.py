@@ -1,0 +1,93 @@
+"""Shared helpers for the pvbatch tests of the SPHFlume plugin.
+
+Every test script is run as: pvbatch TEST.py --plugin SPHFlume.so --source-dir REPO
+[--cli sphflume] [--data DIR] [--out DIR]. A failed check raises, so pvbatch exits non-zero.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+from paraview import servermanager
+from paraview.simple import LoadPlugin
+
+SKIP = 77  # CTest SKIP_RETURN_CODE
+
+
+def args():
+    p = argparse.ArgumentParser()
+    p.add_argument("--plugin", required=True)
+    p.add_argument("--source-dir", required=True)
+    p.add_argument("--cli", default="")
+    p.add_argument("--data", default="")
+    p.add_argument("--out", default="")
+    a, _ = p.parse_known_args(sys.argv[1:])
+    return a
+
+
+def load(a, ns):
+    LoadPlugin(a.plugin, remote=False, ns=ns)
+
+
+def scene(a, name):
+    return os.path.join(a.source_dir, "states", "scenes", name + ".json")
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def output(proxy, t, port=0):
+    """Updates proxy at time t and returns its output port's data object (builtin session:
+    the VTK object itself, no copy)."""
+    proxy.UpdatePipeline(t)
+    return proxy.GetClientSideObject().GetOutputDataObject(port)
+
+
+def info(proxy, name):
+    """An information-only property of the source (KeptFrames, RunStarts, SimulationTime)."""
+    proxy.UpdatePropertyInformation()
+    return proxy.GetProperty(name).GetData()
+
+
+def table_columns(table):
+    """{name: [values]} of a vtkTable."""
+    out = {}
+    for c in range(table.GetNumberOfColumns()):
+        col = table.GetColumn(c)
+        out[table.GetColumnName(c)] = [col.GetValue(r) for r in range(col.GetNumberOfTuples())]
+    return out
+
+
+def point_array(data, name):
+    a = data.GetPointData().GetArray(name)
+    check(a is not None, "point array %s missing" % name)
+    n, k = a.GetNumberOfTuples(), a.GetNumberOfComponents()
+    if k == 1:
+        return [a.GetValue(i) for i in range(n)]
+    return [a.GetTuple(i) for i in range(n)]
+
+
+def field(data, name):
+    fd = data.GetFieldData()
+    a = fd.GetAbstractArray(name)
+    check(a is not None, "field array %s missing" % name)
+    return a.GetValue(0)
+
+
+def check(cond, message):
+    if not cond:
+        raise AssertionError(message)
+    print("ok:", message)
+
+
+def close(a, b, rel=None, abs_=None):
+    if rel is not None:
+        return abs(a - b) <= rel * abs(b)
+    return abs(a - b) <= abs_
+
+
+def isnan(x):
+    return isinstance(x, float) and math.isnan(x)
