@@ -11,10 +11,18 @@ set_target_properties(sphflume_cuda PROPERTIES
   CUDA_ARCHITECTURES 90
   CUDA_RUNTIME_LIBRARY Static
   POSITION_INDEPENDENT_CODE ON)
-# No fast math: the GPU must compute the CPU's formulas with IEEE division and square root.
+# The same formulas as the CPU (physics.hpp); by default division and square root use the
+# GPU's 2-ulp instructions instead of the correctly rounded (IEEE) sequences, which are ~10x
+# longer and dominated the pair loop (five divisions and one sqrt per pair): a rounding-level
+# difference that the parity tests cover (tests/gpu). No other fast-math (no FMA changes,
+# no approximate exp/pow: there are none). SPHFLUME_CUDA_IEEE=ON restores IEEE div/sqrt.
 # SPHFLUME_CUDA_VERBOSE=ON prints ptxas' register / spill report for each kernel.
+option(SPHFLUME_CUDA_IEEE "CUDA backend: correctly rounded division and square root" OFF)
 option(SPHFLUME_CUDA_VERBOSE "Print ptxas resource usage of the CUDA kernels" OFF)
 target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Xcompiler=-Wall>)
+if(NOT SPHFLUME_CUDA_IEEE)
+  target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false>)
+endif()
 if(SPHFLUME_CUDA_VERBOSE)
   target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xptxas=-v>)
 endif()

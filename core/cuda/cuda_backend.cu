@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
@@ -25,7 +26,11 @@ namespace {
 
 std::string versionText(int v) { return std::to_string(v / 1000) + "." + std::to_string((v % 1000) / 10); }
 
-int blocksFor(int n) { return (n + kBlock - 1) / kBlock; }
+int blocksFor(int n, int block = kBlock) { return (n + block - 1) / block; }
+
+// Extra cell width, as a fraction of 2h, bought to sort only every few steps
+// (SPHFLUME_CUDA_SORT_MARGIN overrides it; SPHFLUME_CUDA_SORT_EVERY_STEP=1 sorts every step).
+constexpr float kSortMargin = 0.05f;
 
 class CudaBackend final : public Backend<2> {
  public:
@@ -46,7 +51,24 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaEventCreateWithFlags(&done_, cudaEventDisableTiming));
     const char* env = std::getenv("SPHFLUME_CUDA_PHASES");
     timing_ = env && std::string(env) == "1";
-    numCells_ = cfg_.grid.numCells();
+    // The backend's own grid: cells wider than the configuration's 2h (1 + skin) by a margin,
+    // so that one sort serves several steps. A particle may stray from the cell it was binned
+    // into by e = cell - 2h before a neighbour could be missed; the corrector flags any
+    // particle beyond e - 1.5 h skin (what the next half step may add, dt |v| <= 2h skin being
+    // the host's limit), and the next beginStep() sorts again.
+    const char* everyStep = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
+    sortEveryStep_ = everyStep && std::string(everyStep) == "1";
+    const char* marginText = std::getenv("SPHFLUME_CUDA_SORT_MARGIN");
+    const float margin = marginText ? float(std::atof(marginText)) : kSortMargin;
+    const float h = cfg_.physics.h;
+    const float oldCell = 1.f / cfg_.grid.invCell;
+    cellSize_ = 2.f * h * (1.f + kNeighbourSkin + margin);
+    grid_ = cfg_.grid;
+    grid_.invCell = 1.f / cellSize_;
+    for (int d = 0; d < 2; ++d) grid_.dims[d] = int(std::ceil(cfg_.grid.dims[d] * oldCell / cellSize_)) + 1;
+    keepMargin_ = cellSize_ - 2.f * h - 1.5f * h * kNeighbourSkin;
+    if (!(keepMargin_ > 0.f)) sortEveryStep_ = true;
+    numCells_ = grid_.numCells();
     keyBits_ = 1;
     while (keyBits_ < 32 && (1ull << keyBits_) < static_cast<unsigned long long>(numCells_)) ++keyBits_;
   }
@@ -87,6 +109,7 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     lastEval_ = 0;
+    needSort_ = true;
   }
 
   void download(ParticleSet<2>& ps) override {
@@ -112,11 +135,34 @@ class CudaBackend final : public Backend<2> {
     StepMaxima m;
     stepStart_ = std::chrono::steady_clock::now();
     if (n_ == 0) return m;
-    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
+    if (lastEval_ == 2) {
+      // The corrector's verdict on the cells (copied out at the end of finishStep).
+      if (!countFresh_) SPH_CUDA_CHECK(cudaEventSynchronize(done_));
+      countFresh_ = true;
+      needSort_ = needSort_ || hostMax_->needSort != 0u;
+    }
+    // Steps without a sort need no pass before the first evaluation: the last corrector
+    // already computed P/rho^2 and checked the state (its faults are kept, not cleared).
+    const bool sort = needSort_ || sortEveryStep_ || lastEval_ != 2;
+    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sort ? sizeof(DeviceMaxima) : offsetof(DeviceMaxima, binFault), stream_));
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[0], stream_));
-    const float2 dmin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]);
-    const float2 dmax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
-    binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, cfg_.grid, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
+    if (sort) {
+      sortAndGather(make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), make_float2(cfg_.domainMax[0], cfg_.domainMax[1]));
+      needSort_ = false;
+      ++sorts_;
+    }
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[1], stream_));
+    evaluate<false>(s_.pos, s_.vrp, 0.f);
+    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[2], stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    lastEval_ = 1;
+    return maximaFromHost();
+  }
+
+  // Bin, radix sort (stable: the CPU's counting-sort order) and gather into cell order.
+  void sortAndGather(float2 dmin, float2 dmax) {
+    binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, grid_, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
     SPH_CUDA_CHECK_LAUNCH("binKernel");
     cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
     size_t bytes = sortTempBytes_;
@@ -130,13 +176,11 @@ class CudaBackend final : public Backend<2> {
     std::swap(s_.vrp, star_.vrp);
     std::swap(s_.meta, metaAlt_);
     std::swap(s_.id, idAlt_);
-    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[1], stream_));
-    evaluate<false>(s_.pos, s_.vrp, 0.f);
-    if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[2], stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
-    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
-    lastEval_ = 1;
+    binCell_ = keys.Current();
+  }
 
+  StepMaxima maximaFromHost() const {
+    StepMaxima m;
     const DeviceMaxima& h = *hostMax_;
     if (h.binFault) {
       const unsigned long long key = ~h.binFault;
@@ -206,12 +250,14 @@ class CudaBackend final : public Backend<2> {
 
   bool phaseTimes(CudaPhaseTimes& out) const {
     out = phases_;
+    out.sorts = sorts_ - sortsAtReset_;
     return timing_;
   }
   size_t deviceBytes() const { return deviceBytes_; }
   void setPhaseTiming(bool on) {
     timing_ = on;
     phases_ = CudaPhaseTimes{};
+    sortsAtReset_ = sorts_;
   }
 
  private:
@@ -301,7 +347,7 @@ class CudaBackend final : public Backend<2> {
     a.n = n_;
     a.kern = K::make(p.h);
     a.support2 = 4.f * p.h * p.h;
-    a.grid = cfg_.grid;
+    a.grid = grid_;
     a.phys = p;
     a.cellStart = cellStart_;
     a.pos = pos;
@@ -313,12 +359,25 @@ class CudaBackend final : public Backend<2> {
     a.meta = s_.meta;
     a.toEnd = motion_ + parts_;
     a.dt = dt;
+    a.binCell = binCell_;
+    a.cellSize = cellSize_;
+    a.keepMargin = keepMargin_;
+    a.id = s_.id;
+    a.domainMin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]);
+    a.domainMax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
+    a.rhoMin = cfg_.rhoMin;
+    a.rhoMax = cfg_.rhoMax;
     a.maxima = dMax_;
-    interactKernel<K, Delta, Second><<<blocksFor(n_), kBlock, 0, stream_>>>(a);
+    interactKernel<K, Delta, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
     SPH_CUDA_CHECK_LAUNCH("interactKernel");
   }
 
   BackendConfig<2> cfg_;
+  CellGrid<2> grid_;  // the backend's grid (wider cells than cfg_.grid, see the constructor)
+  float cellSize_ = 0.f, keepMargin_ = 0.f;
+  bool sortEveryStep_ = false, needSort_ = true;
+  long sorts_ = 0, sortsAtReset_ = 0;
+  const unsigned* binCell_ = nullptr;  // cell of each particle at the last sort (sorted order)
   std::string device_;
   cudaStream_t stream_ = nullptr;
   int n_ = 0;

@@ -15,14 +15,21 @@
 namespace sph::cuda {
 
 constexpr int kBlock = 256;
+constexpr int kEvalBlock = 128;  // threads per block of the force evaluations
+#ifndef SPHFLUME_LIST_CAP
+#define SPHFLUME_LIST_CAP 40
+#endif
+constexpr int kListCap = SPHFLUME_LIST_CAP;  // neighbours buffered per thread before they are processed
 
 // Reductions of one step, in one small device block copied to the host once per step.
 struct DeviceMaxima {
   unsigned maxAcc2;    // float bits of max |a|^2 (non-negative floats order like unsigned)
   unsigned maxVisc;    // float bits of max visc term
   unsigned maxSpeed2;  // float bits of max |v|^2
-  unsigned pad;
+  unsigned needSort;   // set by the corrector when a particle nears the edge of its cell's margin
   unsigned long long count1, count2;  // neighbour pairs visited by evaluation 1 and 2
+  // (beginStep clears the fields above on every step, the faults below only when it sorts:
+  // on other steps they hold what the corrector found in the state it produced)
   // Faults as ~key, so that zero means none and atomicMax finds the lowest sorted index:
   // bin: key = index << 33 | notFinite << 32 | original id; density: index << 32 | id.
   unsigned long long binFault, densityFault;
@@ -42,10 +49,11 @@ __device__ __forceinline__ void atomicMaxFloat(unsigned* slot, float v) {
 }
 
 // Block-wide max of three non-negative floats and sum of a count, then one atomic each.
+template <int Block>
 __device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsigned count, DeviceMaxima* m, bool withMaxima,
                                             unsigned long long* countSlot) {
-  __shared__ float sA[kBlock / 32], sV[kBlock / 32], sS[kBlock / 32];
-  __shared__ unsigned sC[kBlock / 32];
+  __shared__ float sA[Block / 32], sV[Block / 32], sS[Block / 32];
+  __shared__ unsigned sC[Block / 32];
   for (int o = 16; o > 0; o >>= 1) {
     if (withMaxima) {
       a2 = fmaxf(a2, __shfl_down_sync(0xffffffffu, a2, o));
@@ -63,7 +71,7 @@ __device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsi
   }
   __syncthreads();
   if (warp == 0) {
-    constexpr int nw = kBlock / 32;
+    constexpr int nw = Block / 32;
     a2 = lane < nw ? sA[lane] : 0.f;
     visc = lane < nw ? sV[lane] : 0.f;
     s2 = lane < nw ? sS[lane] : 0.f;
@@ -157,16 +165,29 @@ struct EvalArgs {
   const unsigned* meta;
   const PartMotion<2>* toEnd;
   float dt;
+  // evaluation 2: the cell each particle was binned into, and how far it may stray from it
+  // before the next step needs a fresh sort (see CudaBackend::beginStep)
+  const unsigned* binCell;
+  float cellSize, keepMargin;
+  // evaluation 2: the next step's fault checks
+  const unsigned* id;
+  float2 domainMin, domainMax;
+  float rhoMin, rhoMax;
   DeviceMaxima* maxima;
 };
 
 // 4./6. One force evaluation, a thread per particle gathering from its 3x3 cell stencil
-// (the CPU backend's loop, term for term). Second = false: writes the rates and reduces the
-// dt maxima. Second = true: the corrector is fused in, since it needs only the particle's own
-// rates and the state at t^n, which no thread of this evaluation reads.
+// (the CPU backend's loop, term for term, in the same order). The candidates that pass the
+// distance cut are first buffered in shared memory, then processed: the pair terms then run
+// about max-neighbours times per warp instead of max-candidates times (3.6x as many).
+// Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is
+// fused in, since it needs only the particle's own rates and the state at t^n, which no
+// thread of this evaluation reads.
 template <class K, bool Delta, bool Second>
-__global__ void __launch_bounds__(kBlock) interactKernel(const EvalArgs<K> a) {
+__global__ void __launch_bounds__(kEvalBlock) interactKernel(const EvalArgs<K> a) {
+  __shared__ unsigned list[kListCap][kEvalBlock];
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  const unsigned tid = threadIdx.x;
   float maxAcc2 = 0.f, maxVisc = 0.f, maxSpeed2 = 0.f;
   unsigned count = 0;
   if (i < a.n) {
@@ -179,10 +200,11 @@ __global__ void __launch_bounds__(kBlock) interactKernel(const EvalArgs<K> a) {
     const float2* __restrict__ pos = a.pos;
     const float4* __restrict__ vrp = a.vrp;
     Rates<2> out = zeroRates<2>();
-    forEachCandidate(a.grid, a.cellStart, ri, [&](unsigned j) {
+    int len = 0;
+    // The CPU's loop body after the distance cut.
+    auto pair = [&](unsigned j) {
       const Vec<2> rij = ri - toVec(pos[j]);
       const float r2 = dot(rij, rij);
-      if (r2 >= a.support2 || static_cast<int>(j) == i) return;
       const float4 vj4 = vrp[j];
       const bool fluidJ = isFluid(vj4.z);
       if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
@@ -196,7 +218,19 @@ __global__ void __launch_bounds__(kBlock) interactKernel(const EvalArgs<K> a) {
       const float rhoJ = fabsf(vj4.z);
       addFluidPair(p, rij, r2, F, vij, rhoI, rhoJ, pTermI, vj4.w, out);
       if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
+    };
+    auto flush = [&]() {
+      for (int k = 0; k < len; ++k) pair(list[k][tid]);
+      len = 0;
+    };
+    forEachCandidate(a.grid, a.cellStart, ri, [&](unsigned j) {
+      const Vec<2> rij = ri - toVec(pos[j]);
+      const float r2 = dot(rij, rij);
+      if (r2 >= a.support2 || static_cast<int>(j) == i) return;
+      list[len][tid] = j;
+      if (++len == kListCap) flush();
     });
+    flush();
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
     if (!Second) {
       a.acc[i] = toF2(acc);
@@ -218,11 +252,32 @@ __global__ void __launch_bounds__(kBlock) interactKernel(const EvalArgs<K> a) {
         correctBoundary(a.dt, r, v, rho, out.drho, m.delta, m.vel, p.rho0);
       }
       a.statePos[i] = toF2(r);
-      a.stateVrp[i] = make_float4(v[0], v[1], signedRho(rho, fluidI), 0.f);
+      // P/rho^2 for the next step's first evaluation, and that step's fault checks (the CPU
+      // does both at the start of the step; here they cost no extra pass over the state).
+      a.stateVrp[i] = make_float4(v[0], v[1], signedRho(rho, fluidI), pressureTerm(rho, p.rho0, p.B));
+      const bool finite = isfinite(r[0]) && isfinite(r[1]) && isfinite(v[0]) && isfinite(v[1]);
+      const bool inside = r[0] >= a.domainMin.x && r[0] <= a.domainMax.x && r[1] >= a.domainMin.y && r[1] <= a.domainMax.y;
+      if (!finite || (!inside && fluidI)) {
+        const unsigned long long key =
+            (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(!finite) << 32) | a.id[i];
+        atomicMax(&a.maxima->binFault, ~key);
+      }
+      if (!(rho >= a.rhoMin && rho <= a.rhoMax)) {
+        const unsigned long long key = (static_cast<unsigned long long>(i) << 32) | a.id[i];
+        atomicMax(&a.maxima->densityFault, ~key);
+      }
+      // Still within its binned cell widened by keepMargin? Otherwise sort before next step.
+      const unsigned cell = a.binCell[i];
+      const int cx = static_cast<int>(cell % static_cast<unsigned>(a.grid.dims[0]));
+      const int cz = static_cast<int>(cell / static_cast<unsigned>(a.grid.dims[0]));
+      const float x0 = a.grid.origin[0] + cx * a.cellSize, z0 = a.grid.origin[1] + cz * a.cellSize;
+      const bool keep = r[0] >= x0 - a.keepMargin && r[0] <= x0 + a.cellSize + a.keepMargin && r[1] >= z0 - a.keepMargin &&
+                        r[1] <= z0 + a.cellSize + a.keepMargin;
+      if (!keep) a.maxima->needSort = 1u;  // benign race: every writer stores 1
     }
   }
-  commitBlock(fmaxf(maxAcc2, 0.f), fmaxf(maxVisc, 0.f), fmaxf(maxSpeed2, 0.f), count, a.maxima, !Second,
-              Second ? &a.maxima->count2 : &a.maxima->count1);
+  commitBlock<kEvalBlock>(fmaxf(maxAcc2, 0.f), fmaxf(maxVisc, 0.f), fmaxf(maxSpeed2, 0.f), count, a.maxima, !Second,
+                          Second ? &a.maxima->count2 : &a.maxima->count1);
 }
 
 // 5. Predictor to t + dt/2, with P/rho^2 of the predicted state for the second evaluation.

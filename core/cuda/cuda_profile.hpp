@@ -11,12 +11,14 @@ namespace sph {
 // corrector into the second; "hostGap" is what the whole step took on the host clock minus
 // the sum of the GPU phases (launch gaps, the one device-to-host sync per step).
 struct CudaPhaseTimes {
-  double sortMs = 0;      // binning, radix sort, gather into cell order, cell ranges
+  double sortMs = 0;      // binning, radix sort, gather into cell order, cell ranges (or, on
+                          // steps that keep the order, the fault checks alone)
   double eval1Ms = 0;     // first force evaluation + dt maxima + fault checks
   double predictMs = 0;   // predictor
   double eval2Ms = 0;     // second force evaluation + corrector
   double stepWallMs = 0;  // host wall clock from beginStep to the end of finishStep
   long steps = 0;
+  long sorts = 0;         // steps that sorted (the others only re-checked faults)
 };
 
 // Phase timing is off by default (it adds a sync per step); the environment variable

@@ -22,6 +22,7 @@ namespace {
 struct SceneInfo {
   const char* name;
   double fluidArea;  // m^2, to pick dp for a particle count
+  double startTime;  // simulated first (untimed), so that the flow is under way
 };
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
@@ -49,14 +50,17 @@ int main(int argc, char** argv) {
   std::vector<double> millions;
   for (int a = 2; a < argc; ++a) millions.push_back(std::atof(argv[a]));
   if (millions.empty()) millions = {0.25, 1, 4, 16};
-  const SceneInfo scenes[] = {{"still_tank", 0.5}, {"dam_break", 0.125}};
+  const SceneInfo scenes[] = {{"still_tank", 0.5, 0.0}, {"dam_break", 0.125, 0.0}, {"dam_break", 0.125, 0.15}};
 
   std::printf("GPU: %s\n\n", why.c_str());
   std::printf(
       "| scene | particles | fluid | steps | wall s | particle-steps/s | interactions/s | pairs/particle | device B/particle | "
-      "sort | eval1+dt | predict | eval2+corr | host gap | setup s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "sort | sorts/step | eval1+dt | predict | eval2+corr | host gap | setup s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const SceneInfo& si : scenes) {
     for (double m : millions) {
+      // The surge of the dam break at t = 0.15 s (front near x = 0.6 m): where particles move
+      // fastest and the sort is needed most often; at 0.25 M particles only (it costs ~30k steps).
+      if (si.startTime > 0 && m > 0.3) continue;
       const double dp = std::sqrt(si.fluidArea / (m * 1e6));
       char dpText[64];
       std::snprintf(dpText, sizeof dpText, "dp=%.9g", dp);
@@ -71,8 +75,10 @@ int main(int argc, char** argv) {
       const double n = double(sim.particleCount());
       const long want = std::max(60L, std::min(1000L, long(3e8 / n)));
       // Warm-up: module load, first sort, allocation of CUB's scratch; and a dt estimate.
+      if (si.startTime > 0) sim.advanceTo(si.startTime);
+      const double tw = sim.time();
       const long warm = advanceSteps(sim, 10, 0.2 * sim.constants().h / sim.constants().c0);
-      const double dtGuess = sim.time() / double(warm);
+      const double dtGuess = (sim.time() - tw) / double(warm);
       const double w0 = now();
       const long steps = advanceSteps(sim, want, dtGuess);
       const double wall = now() - w0;
@@ -86,9 +92,11 @@ int main(int argc, char** argv) {
       sph::cudaSetPhaseTiming(backend, false);
       const double per = 1000.0 / double(ph.steps);  // ms -> us per step
       const double gpuSum = ph.sortMs + ph.eval1Ms + ph.predictMs + ph.eval2Ms;
-      std::printf("| %s | %.0f | %zu | %ld | %.3f | %.3g | %.3g | %.1f | %.1f | %.0f us | %.0f us | %.0f us | %.0f us | %.0f us | %.1f |\n",
-                  si.name, n, sim.fluidCount(), steps, wall, n * double(steps) / wall, 2.0 * pairs * double(steps) / wall, pairs / n,
-                  double(sph::cudaDeviceBytes(sim.backend())) / n, ph.sortMs * per, ph.eval1Ms * per, ph.predictMs * per,
+      char label[64];
+      std::snprintf(label, sizeof label, si.startTime > 0 ? "%s from t=%.2f s" : "%s", si.name, si.startTime);
+      std::printf("| %s | %.0f | %zu | %ld | %.3f | %.3g | %.3g | %.1f | %.1f | %.0f us | %.2f | %.0f us | %.0f us | %.0f us | %.0f us | %.1f |\n",
+                  label, n, sim.fluidCount(), steps, wall, n * double(steps) / wall, 2.0 * pairs * double(steps) / wall, pairs / n,
+                  double(sph::cudaDeviceBytes(sim.backend())) / n, ph.sortMs * per, double(ph.sorts) / double(ph.steps), ph.eval1Ms * per, ph.predictMs * per,
                   ph.eval2Ms * per, (ph.stepWallMs - gpuSum) * per, setup);
       std::fflush(stdout);
     }

@@ -10,13 +10,23 @@
 // over a few hundred steps: after 300 steps ~ 300 x 1.5e-6 ~ 5e-4 relative in the rates,
 // i.e. well under 1e-3 dp in position, 1e-3 of the velocity scale sqrt(g d) and 1e-4 rho0
 // in density. The limits below take those bounds; the measured differences (printed) are
-// one to three orders of magnitude smaller. Neighbour-pair counts agree exactly unless a
-// pair sits within rounding of r = 2h, so they may differ by a handful.
+// one to three orders of magnitude smaller.
+// Per-step maxima: the largest |a| is not a stable figure to compare (the stiff acoustic
+// system turns a 1e-5 dp position difference into ~0.1 m/s^2 at the particle holding the
+// maximum), so the test compares what the maxima are for, the time step each backend would
+// take (1e-3 relative), and the largest speed against sqrt(g d).
+// Neighbour-pair counts: on the initial lattice many pairs sit exactly at r = 2h (h = sqrt(2)
+// dp: the (2, 2) diagonal; h = 1.5 dp: the (3, 0) neighbour), where F = 0, and rounding puts
+// them on either side of the cut; they contribute nothing. Allowed: 1 % of the pairs.
+// The GPU sorts only when a particle nears the edge of its (wider) cell, so its summation
+// order differs from the CPU's; SortEveryStep runs keep the CPU's order exactly.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <limits>
 
 #include "sphflume/cuda_backend.hpp"
@@ -89,11 +99,13 @@ double relDiff(double a, double b) { return std::fabs(a - b) / std::max({std::fa
 // Steps CPU and GPU backends side by side with the same dt (from the CPU's maxima, as
 // Simulation computes it), optionally moving the solids (part index >= first solid part)
 // sideways with x(t) = A sin(w t). Checks every step's maxima and pair count, and the state.
-void stepSideBySide(const Scene& sc, int steps, double amplitude) {
+void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEveryStep = false) {
   GeneratedScene g = generateParticles(sc);
   const BackendConfig<2> cfg = configFor(sc, g.constants, g.particles);
   auto cpu = makeCpuBackend<2>(cfg, 0);
+  if (sortEveryStep) setenv("SPHFLUME_CUDA_SORT_EVERY_STEP", "1", 1);
   auto gpu = makeCudaBackend(cfg);
+  unsetenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
   cpu->upload(g.particles);
   gpu->upload(g.particles);
   const double h = g.constants.h, c0 = g.constants.c0, cfl = sc.physics.cfl, w = 2 * kPi * 2.0;
@@ -106,7 +118,13 @@ void stepSideBySide(const Scene& sc, int steps, double amplitude) {
     }
     return m;
   };
-  double t = 0.0, worstAcc = 0, worstVisc = 0, worstSpeed = 0, worstPairs = 0;
+  double t = 0.0, worstAcc = 0, worstVisc = 0, worstSpeed = 0, worstPairs = 0, worstDt = 0, pairsAtWorst = 1;
+  const double vScale = std::sqrt(sc.physics.gravity * g.constants.depth);
+  auto dtFrom = [&](const StepMaxima& m) {
+    double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
+    if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+    return dt;
+  };
   for (int s = 0; s < steps; ++s) {
     const StepMaxima mc = cpu->beginStep();
     const StepMaxima mg = gpu->beginStep();
@@ -114,33 +132,32 @@ void stepSideBySide(const Scene& sc, int steps, double amplitude) {
     ASSERT_EQ(mg.fault, Fault::None) << "step " << s << " particle " << mg.faultParticle;
     worstAcc = std::max(worstAcc, relDiff(mc.maxAcc, mg.maxAcc));
     worstVisc = std::max(worstVisc, relDiff(mc.maxViscTerm, mg.maxViscTerm));
-    worstSpeed = std::max(worstSpeed, relDiff(mc.maxSpeed, mg.maxSpeed));
-    double dt = cfl * std::min(std::sqrt(h / std::max(mc.maxAcc, 1e-20f)), h / (c0 + h * mc.maxViscTerm));
-    if (mc.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / mc.maxSpeed);
+    worstSpeed = std::max(worstSpeed, std::fabs(double(mc.maxSpeed) - mg.maxSpeed) / vScale);
+    const double dt = dtFrom(mc);
+    worstDt = std::max(worstDt, relDiff(dt, dtFrom(mg)));
     const auto half = motion(t, t + 0.5 * dt), end = motion(t, t + dt);
     cpu->finishStep(float(dt), half, end);
     gpu->finishStep(float(dt), half, end);
     t += dt;
     const double pc = cpu->lastInteractions(), pg = gpu->lastInteractions();
     ASSERT_GT(pc, 0.0);
-    worstPairs = std::max(worstPairs, std::fabs(pc - pg));
+    if (std::fabs(pc - pg) / pc > worstPairs / pairsAtWorst) worstPairs = std::fabs(pc - pg), pairsAtWorst = pc;
   }
   ParticleSet<2> a = g.particles, b = g.particles;
   cpu->download(a);
   gpu->download(b);
   const Diff d = maxDiff(a, b);
-  const double dp = sc.dp, vScale = std::sqrt(sc.physics.gravity * g.constants.depth), rho0 = sc.physics.rho0;
-  std::printf("%s, %d steps to t = %.4f s, %zu particles: max |dx| = %.3g dp, |dv| = %.3g sqrt(gd), |drho| = %.3g rho0; "
-              "maxima rel. diff acc %.3g visc %.3g speed %.3g; pair counts differ by <= %.0f\n",
-              sc.name.c_str(), steps, t, a.size(), d.pos / dp, d.vel / vScale, d.rho / rho0, worstAcc, worstVisc, worstSpeed,
-              worstPairs);
+  const double dp = sc.dp, rho0 = sc.physics.rho0;
+  std::printf("%s%s, %d steps to t = %.4f s, %zu particles: max |dx| = %.3g dp, |dv| = %.3g sqrt(gd), |drho| = %.3g rho0; "
+              "dt rel. diff %.3g; maxima: acc rel. %.3g, visc rel. %.3g, speed %.3g sqrt(gd); pairs differ by <= %.0f of %.0f\n",
+              sc.name.c_str(), sortEveryStep ? " (GPU sorts every step)" : "", steps, t, a.size(), d.pos / dp, d.vel / vScale,
+              d.rho / rho0, worstDt, worstAcc, worstVisc, worstSpeed, worstPairs, pairsAtWorst);
   EXPECT_LT(d.pos, 1e-3 * dp);
   EXPECT_LT(d.vel, 1e-3 * vScale);
   EXPECT_LT(d.rho, 1e-4 * rho0);
-  EXPECT_LT(worstAcc, 1e-3);
-  EXPECT_LT(worstVisc, 1e-2);  // a maximum over pairs: the arg-max pair can switch
+  EXPECT_LT(worstDt, 1e-3);
   EXPECT_LT(worstSpeed, 1e-3);
-  EXPECT_LE(worstPairs, 16.0);
+  EXPECT_LE(worstPairs, 0.01 * pairsAtWorst);
   // And the state stays on the GPU: a second download gives the same bits.
   ParticleSet<2> c = g.particles;
   gpu->download(c);
@@ -192,6 +209,16 @@ TEST(GpuParity, DamBreakShakenTank300Steps) {
   SKIP_WITHOUT_GPU();
   // The tank moves sideways 2 mm at 2 Hz: the moving-boundary path of predictor and corrector.
   stepSideBySide(loadScene("dam_break"), 300, 0.002);
+}
+
+TEST(GpuParity, DamBreakShakenTankSortEveryStep300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("dam_break"), 300, 0.002, true);
+}
+
+TEST(GpuParity, StillTankSortEveryStep300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("still_tank"), 300, 0.0, true);
 }
 
 // Faults: the same kind and the same original particle index as the CPU backend.
