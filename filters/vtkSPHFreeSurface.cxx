@@ -158,15 +158,17 @@ int vtkSPHFreeSurface::RequestData(
   interpolator->SetNullPointsStrategyToNullValue();
   interpolator->SetNullValue(0.0);
   interpolator->Update();
-  vtkDataSet* field = interpolator->GetOutput();
+  vtkNew<vtkImageData> field;
+  field->ShallowCopy(interpolator->GetOutput());
+  field->GetPointData()->SetActiveScalars("VolumeFraction");
 
   vtkNew<vtkContourFilter> contour;
-  contour->SetInputConnection(interpolator->GetOutputPort());
+  contour->SetInputData(field);
   contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "VolumeFraction");
   contour->SetValue(0, this->ContourValue);
   vtkNew<vtkProbeFilter> probe;
   probe->SetInputConnection(contour->GetOutputPort());
-  probe->SetSourceConnection(interpolator->GetOutputPort());
+  probe->SetSourceData(field);
   probe->Update();
   vtkNew<vtkPolyData> probed;
   probed->ShallowCopy(probe->GetOutput());

@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -32,6 +33,27 @@ bool matches(const std::string& pattern, const std::string& name)
   }
   return pattern == name;
 }
+
+// Fluid particles on one side of a plate row, in arrays of their own.
+struct Side
+{
+  std::vector<float> x, z, density, pressure;
+  double ZMin = 1e300, ZMax = -1e300;
+  void Add(double px, double pz, float rho, float p)
+  {
+    x.push_back(float(px));
+    z.push_back(float(pz));
+    density.push_back(rho);
+    pressure.push_back(p);
+    ZMin = std::min(ZMin, pz);
+    ZMax = std::max(ZMax, pz);
+  }
+  bool Empty() const { return x.empty(); }
+  sph::ParticleView View(double mass) const
+  {
+    return sph::ParticleView{ x.size(), x.data(), z.data(), 1, density.data(), pressure.data(), nullptr, 1, float(mass) };
+  }
+};
 
 // Splits sorted values into groups where consecutive values are more than gap apart.
 template <class Key>
@@ -220,23 +242,37 @@ int vtkSPHPlatePressure::RequestData(
   fUp->SetName("force_upstream");
   fDown->SetName("force_downstream");
   fNet->SetName("net_force");
+  vtkNew<vtkDoubleArray> fLu, fLd;
+  fLu->SetName("level_upstream");
+  fLd->SetName("level_downstream");
 
   const auto rows = split(selected, X, 1.5 * dp);
   for (size_t r = 0; r < rows.size(); ++r)
   {
     double rxMin = X(rows[r].front()), rxMax = X(rows[r].back());
     const double xc = 0.5 * (rxMin + rxMax);
-    // Fluid on each side of the row, for one-sided probes.
-    std::vector<uint8_t> upstream(p.Count), downstream(p.Count);
+    // The fluid on each side of the row, as its own particle set: the probes and the
+    // water level at a face see only the water touching that face.
+    Side sides[2];
     for (size_t i = 0; i < p.Count; ++i)
     {
-      upstream[i] = p.Fluid[i] && X(i) < xc;
-      downstream[i] = p.Fluid[i] && X(i) > xc;
+      if (p.Fluid[i])
+      {
+        sides[X(i) < xc ? 0 : 1].Add(X(i), Z(i), p.Density[i], p.Pressure[i]);
+      }
     }
-    const sph::GaugeIndex up(p.View(upstream), p.Kernel, p.H);
-    const sph::GaugeIndex down(p.View(downstream), p.Kernel, p.H);
+    std::unique_ptr<sph::GaugeIndex> index[2];
+    double level[2];
+    const double faceX[2] = { rxMin - 0.5 * dp, rxMax + 0.5 * dp };
+    for (int f = 0; f < 2; ++f)
+    {
+      index[f] = std::make_unique<sph::GaugeIndex>(sides[f].View(p.Mass), p.Kernel, p.H);
+      // The water level 2h off the face (where the kernel no longer reaches the plate).
+      const double xl = faceX[f] + (f == 0 ? -2.0 : 2.0) * p.H;
+      level[f] = sides[f].Empty() ? std::numeric_limits<double>::quiet_NaN()
+                                  : index[f]->waterLevel(xl, sides[f].ZMin - 2.0 * p.H, sides[f].ZMax + 2.0 * p.H);
+    }
     double force[2] = { 0.0, 0.0 };
-    double faceX[2] = { rxMin - 0.5 * dp, rxMax + 0.5 * dp };
 
     const auto plates = split(rows[r], Z, 1.5 * dp);
     for (size_t k = 0; k < plates.size(); ++k)
@@ -252,13 +288,14 @@ int vtkSPHPlatePressure::RequestData(
       for (int face = 0; face < 2; ++face)
       {
         const double xf = face == 0 ? xMin - 0.5 * dp : xMax + 0.5 * dp;
-        const sph::GaugeIndex& probe = face == 0 ? up : down;
+        const sph::GaugeIndex& probe = *index[face];
         cells->InsertNextCell(n);
         double prevZ = 0.0, prevP = 0.0;
         for (int m = 0; m < n; ++m)
         {
           const double z = z0 + (z1 - z0) * m / (n - 1);
-          const double pr = probe.probePressure(xf, z);
+          // Wet: below the water level beside the face and with fluid within reach.
+          const double pr = z <= level[face] ? probe.probePressure(xf, z) : std::numeric_limits<double>::quiet_NaN();
           const bool isWet = std::isfinite(pr);
           const double pv = isWet ? pr : 0.0;
           cells->InsertCellPoint(points->InsertNextPoint(xf, 0.0, z));
@@ -288,6 +325,8 @@ int vtkSPHPlatePressure::RequestData(
     fUp->InsertNextValue(force[0]);
     fDown->InsertNextValue(force[1]);
     fNet->InsertNextValue(force[0] - force[1]);
+    fLu->InsertNextValue(level[0]);
+    fLd->InsertNextValue(level[1]);
   }
 
   lines->SetPoints(points);
@@ -310,6 +349,8 @@ int vtkSPHPlatePressure::RequestData(
   forces->AddColumn(fUp);
   forces->AddColumn(fDown);
   forces->AddColumn(fNet);
+  forces->AddColumn(fLu);
+  forces->AddColumn(fLd);
   return 1;
 }
 

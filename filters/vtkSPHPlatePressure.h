@@ -10,17 +10,20 @@
  * downstream face (largest x plus dp/2), from its lowest particle z - dp/2 to its highest
  * + dp/2. Along each face the pressure is sampled every SampleSpacing with the core's
  * probe (sph::GaugeIndex::probePressure: Shepard-normalised kernel interpolation) over
- * the fluid particles on that face's side of the plate only, so thin plates do not mix
- * the two sides.
+ * the fluid particles on that face's side of the row only, so thin plates do not mix the
+ * two sides. A face is wet up to the water level on its side (the core's gauge level of
+ * that side's fluid, 2h off the face: the run-up); above it the pressure is dry. Shepard
+ * interpolation is biased within about 2h of the free surface and of the bed (one-sided
+ * kernel); elsewhere it reproduces the particles' pressure.
  *
  * Output 0 (vtkPolyData): one polyline per face at (x_face, 0, z) with point arrays
  * Pressure (Pa; 0 where no fluid is near) and Wet (1 where fluid is near), cell arrays
  * Row, Plate, Face (0 upstream, 1 downstream).
  * Output 1 (vtkTable): the profiles: row, plate, face, x, z, pressure (NaN where dry).
  * Output 2 (vtkTable): per row: row, x_upstream, x_downstream, force_upstream,
- * force_downstream, net_force: the integrals of pressure over the faces' depth (N per
+ * force_downstream, net_force, level_upstream, level_downstream: the integrals of pressure over the faces' depth (N per
  * metre of width, trapezoidal, dry = 0) and net = upstream - downstream (positive pushes
- * downstream, +x).
+ * downstream, +x), and the water levels beside the faces (m).
  */
 
 #ifndef vtkSPHPlatePressure_h

@@ -31,7 +31,9 @@ function(sphflume_pvbatch_test name)
     set(arg_TIMEOUT 120)
   endif()
   set_tests_properties(pvbatch_${name} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=2"
+    # One thread: the tests run beside other work on small machines, where spinning OpenMP
+    # threads slow each other down many times over.
+    ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR};OMP_NUM_THREADS=1"
     TIMEOUT ${arg_TIMEOUT}
     SKIP_RETURN_CODE 77
     LABELS pvbatch)
@@ -40,3 +42,4 @@ endfunction()
 sphflume_pvbatch_test(plugin_loads)
 sphflume_pvbatch_test(time_steps)
 sphflume_pvbatch_test(arrays)
+sphflume_pvbatch_test(still_tank)

@@ -63,7 +63,8 @@ def table_columns(table):
 
 def point_array(data, name):
     a = data.GetPointData().GetArray(name)
-    check(a is not None, "point array %s missing" % name)
+    if a is None:
+        raise AssertionError("point array %s missing" % name)
     n, k = a.GetNumberOfTuples(), a.GetNumberOfComponents()
     if k == 1:
         return [a.GetValue(i) for i in range(n)]
@@ -73,7 +74,8 @@ def point_array(data, name):
 def field(data, name):
     fd = data.GetFieldData()
     a = fd.GetAbstractArray(name)
-    check(a is not None, "field array %s missing" % name)
+    if a is None:
+        raise AssertionError("field array %s missing" % name)
     return a.GetValue(0)
 
 
