@@ -9,8 +9,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "sphflume/frame_writer.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"
+#include "sphflume/wave_analysis.hpp"
 
 namespace {
 
@@ -18,8 +20,9 @@ enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5 };
 
 const char* kUsageText =
     "usage:\n"
-    "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR]\n"
+    "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR] [--frames]\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
+    "  sphflume analyze GAUGES.csv [--from T0] [--to T1]   wave statistics of each column, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
     "            4 run stopped as unstable (results so far are written), 5 output not writable\n";
 
@@ -27,6 +30,8 @@ struct Args {
   std::string command, scene, out;
   std::vector<sph::Override> overrides;
   sph::BackendChoice backend;
+  bool frames = false;          // run: write particle frames every output interval
+  double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
 };
 
 Args parseArgs(int argc, char** argv) {
@@ -34,9 +39,13 @@ Args parseArgs(int argc, char** argv) {
   if (argc < 3) throw std::invalid_argument("missing command or scene");
   a.command = argv[1];
   a.scene = argv[2];
-  if (a.command != "run" && a.command != "check") throw std::invalid_argument("unknown command '" + a.command + "'");
+  if (a.command != "run" && a.command != "check" && a.command != "analyze") throw std::invalid_argument("unknown command '" + a.command + "'");
   for (int i = 3; i < argc; ++i) {
     const std::string flag = argv[i];
+    if (flag == "--frames" && a.command == "run") {
+      a.frames = true;
+      continue;
+    }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
     const std::string value = argv[++i];
     if (flag == "--set") {
@@ -47,6 +56,8 @@ Args parseArgs(int argc, char** argv) {
       a.backend.threads = std::stoi(value);
     } else if (flag == "--out" && a.command == "run") {
       a.out = value;
+    } else if ((flag == "--from" || flag == "--to") && a.command == "analyze") {
+      (flag == "--from" ? a.from : a.to) = std::stod(value);
     } else {
       throw std::invalid_argument("unknown option '" + flag + "' for " + a.command);
     }
@@ -74,6 +85,20 @@ int check(const sph::Scene& sc) {
             << sc.run.endTime << " s\n"
             << "  memory about " << std::setprecision(3) << bytesPerParticle * double(ps.size()) / 1048576.0 << " MiB on the CPU\n"
             << "  gauges " << sc.gauges.size() << ", probes " << sc.probes.size() << "\n";
+  for (const sph::Solid& s : sc.solids) {
+    if (!s.motion || !s.motion->wave) continue;
+    const sph::PistonWave& w = *s.motion->wave;
+    const double L = sph::wavelength(w.wave), kd = sph::wavenumber(w.wave) * w.wave.depth;
+    std::cout << "  wavemaker '" << s.name << "': H " << w.wave.height << " m, T " << w.wave.period << " s, d " << w.wave.depth
+              << " m -> L " << L << " m, kd " << kd << ", H/L " << w.wave.height / L << " (Miche limit "
+              << sph::micheLimitHeight(w.wave) / L << "), stroke S " << w.stroke() << " m (Biesel H/S "
+              << sph::bieselHeightOverStroke(kd) << "), order " << w.order << ", H/dp " << w.wave.height / sc.dp << "\n";
+  }
+  for (const sph::Breakwater& b : sc.breakwaters)
+    std::cout << "  breakwater '" << b.name << "': " << b.rows.size() << " rows, plates " << b.plateHeight << " m high, gaps "
+              << b.gap << " m, " << b.thickness << " m thick, z " << b.zBottom << ".." << b.zTop << "\n";
+  for (const sph::DampingZone& z : sc.damping)
+    std::cout << "  damping zone '" << z.name << "': x " << z.xStart << ".." << z.xEnd << ", strength " << z.strength << " 1/s\n";
   return kOk;
 }
 
@@ -101,18 +126,12 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["interactions_per_step"] = sim.interactionsPerStep();
   s["mass_initial"] = sim.initialFluidMass();
   s["mass_final"] = sim.fluidMass();
+  s["warnings"] = sim.scene().warnings;
   std::ofstream summary(dir / "summary.json");
   summary << s.dump(2) << "\n";
 
-  std::ofstream csv(dir / "gauges.csv");
-  const sph::SampleTable& t = sim.samples();
-  for (size_t c = 0; c < t.columns.size(); ++c) csv << (c ? "," : "") << t.columns[c];
-  csv << "\n" << std::setprecision(9);
-  for (const auto& row : t.rows) {
-    for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
-    csv << "\n";
-  }
-  if (!summary || !csv) throw std::runtime_error("cannot write into " + dir.string());
+  sph::writeSampleTable(sim.samples(), (dir / "gauges.csv").string());
+  if (!summary) throw std::runtime_error("cannot write into " + dir.string());
 }
 
 int run(const Args& a, const sph::Scene& sc) {
@@ -146,11 +165,27 @@ int run(const Args& a, const sph::Scene& sc) {
   std::string status = "done", error;
   int code = kOk;
   try {
-    sim->advanceTo(sc.run.endTime, report);
+    if (a.frames) {
+      sph::FrameWriter frames(dir.string());
+      const long count = long(std::floor(sc.run.endTime / sc.run.outputInterval + 1e-9));
+      frames.write(0.0, sim->particles(), sim->pressures());
+      for (long k = 1; k <= count + 1; ++k) {
+        const double t = std::min(k * sc.run.outputInterval, sc.run.endTime);
+        if (t <= sim->time()) break;
+        sim->advanceTo(t, report);
+        frames.write(t, sim->particles(), sim->pressures());
+      }
+    } else {
+      sim->advanceTo(sc.run.endTime, report);
+    }
   } catch (const sph::RunError& e) {
     status = "unstable";
     error = e.what();
     code = kUnstable;
+  } catch (const std::runtime_error& e) {  // a frame could not be written
+    status = "output failed";
+    error = e.what();
+    code = kOutput;
   }
   if (tty) std::fputc('\n', stderr);
   try {
@@ -166,6 +201,29 @@ int run(const Args& a, const sph::Scene& sc) {
   return code;
 }
 
+// Wave statistics (zero up-crossing) of every column of a gauges.csv, for scripts.
+int analyze(const Args& a) {
+  const sph::SampleTable t = sph::readSampleTable(a.scene);
+  const std::vector<double> time = t.column(0);
+  nlohmann::json out;
+  out["file"] = a.scene;
+  out["from"] = a.from;
+  out["to"] = a.to;
+  for (size_t c = 1; c < t.columns.size(); ++c) {
+    const std::vector<double> v = t.column(c);
+    const sph::WaveStatistics s = sph::waveStatistics(time, v, a.from, a.to);
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t i = 0; i < v.size(); ++i)
+      if ((a.to <= a.from || (time[i] >= a.from && time[i] <= a.to)) && std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+    out["columns"][t.columns[c]] = {{"mean", num(s.meanLevel)},       {"mean_height", num(s.meanHeight)},
+                                    {"max_height", num(s.maxHeight)}, {"waves", s.waves},
+                                    {"min", num(lo)},                 {"max", num(hi)}};
+  }
+  std::cout << out.dump(2) << "\n";
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -176,8 +234,17 @@ int main(int argc, char** argv) {
     std::cerr << "sphflume: " << e.what() << "\n" << kUsageText;
     return kUsage;
   }
+  if (a.command == "analyze") {
+    try {
+      return analyze(a);
+    } catch (const std::exception& e) {
+      std::cerr << "sphflume: " << e.what() << "\n";
+      return kUsage;
+    }
+  }
   try {
     const sph::Scene sc = sph::readScene(a.scene, a.overrides);
+    for (const std::string& w : sc.warnings) std::cerr << "sphflume: warning: " << w << "\n";
     return a.command == "check" ? check(sc) : run(a, sc);
   } catch (const sph::SceneError& e) {
     std::cerr << "sphflume: " << e.what() << "\n";

@@ -337,6 +337,9 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
     if (bw.gap < 3.0 * sc.dp - 1e-9)
       b.fail("gap", "= " + fmt(bw.gap) + " m is narrower than 3 dp = " + fmt(3 * sc.dp) +
                         " m: the flow through it cannot be resolved. Use dp <= " + fmt(bw.gap / 3.0));
+    if (bw.thickness < 2.0 * sc.dp - 1e-9)
+      b.fail("thickness", "= " + fmt(bw.thickness) + " m is less than 2 dp = " + fmt(2 * sc.dp) +
+                              " m: the particle lattice cannot make the plates watertight. Use a smaller dp or thicker plates");
     if (bw.plateHeight < 2.0 * sc.dp - 1e-9)
       b.fail("plate_height", "= " + fmt(bw.plateHeight) + " m is less than 2 dp: refine dp to at most " + fmt(bw.plateHeight / 2.0));
     for (size_t k = 0; k < bw.rows.size(); ++k) {

@@ -10,6 +10,7 @@
 
 #include "backend.hpp"
 #include "generate.hpp"
+#include "sample_table.hpp"
 #include "scene.hpp"
 
 namespace sph {
@@ -17,12 +18,6 @@ namespace sph {
 // The run cannot go on; what() names the cause, the particle, the time and what to change.
 struct RunError : std::runtime_error {
   using std::runtime_error::runtime_error;
-};
-
-// Gauge levels (m) and probe pressures (Pa) sampled during the run.
-struct SampleTable {
-  std::vector<std::string> columns;  // "time", then gauges, then probes, by their scene names
-  std::vector<std::vector<double>> rows;
 };
 
 struct Progress {

@@ -1,0 +1,78 @@
+// Wave theory and the wave analysis tools, against closed forms and synthetic records.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sphflume/wave_analysis.hpp"
+#include "sphflume/wave_theory.hpp"
+
+namespace {
+
+using namespace sph;
+
+TEST(WaveTheory, DispersionRelationForTheSeedWave) {
+  const WaveParameters w{1.5, 4.0, 6.0, 9.81};
+  const double k = wavenumber(w), omega = 2 * M_PI / w.period;
+  EXPECT_NEAR(omega * omega, w.gravity * k * std::tanh(k * w.depth), 1e-12);
+  EXPECT_NEAR(wavelength(w), 23.1, 0.05);  // MISSION.md: L ~ 23.1 m, kd ~ 1.63
+  EXPECT_NEAR(k * w.depth, 1.63, 0.01);
+}
+
+TEST(WaveTheory, BieselTransferFunctionLimits) {
+  EXPECT_NEAR(bieselHeightOverStroke(20.0), 2.0, 1e-9);        // deep water: H/S -> 2
+  EXPECT_NEAR(bieselHeightOverStroke(1e-3) / 1e-3, 1.0, 1e-3);  // shallow water: H/S -> kd
+}
+
+TEST(WaveTheory, PistonRampsInAndMovesWithTheStroke) {
+  PistonWave p{{1.5, 4.0, 6.0, 9.81}, 6.0, 1};
+  EXPECT_EQ(p.displacement(0.0), 0.0);
+  EXPECT_NEAR(p.displacement(7.0), 0.5 * p.stroke() * std::sin(2 * M_PI * 7.0 / 4.0), 1e-12);
+  EXPECT_NEAR(p.stroke(), 1.5 / bieselHeightOverStroke(wavenumber(p.wave) * 6.0), 1e-12);
+  EXPECT_EQ(p.secondOrderAmplitude(), 0.0);
+  p.order = 2;
+  // Madsen (1971) for kd = 1.63: H^2/(32 d) (3 cosh kd / sinh^3 kd - 2/m1) with cosh 2.64,
+  // sinh 2.45, m1 = 1.48: 0.01172 * (0.539 - 1.351) = -0.0095 m, about 1 % of the stroke.
+  EXPECT_NEAR(p.secondOrderAmplitude(), -0.0095, 1e-4);
+}
+
+TEST(WaveTheory, BreakingLimits) {
+  const WaveParameters w{1.5, 4.0, 6.0, 9.81};
+  EXPECT_NEAR(micheLimitHeight(w), 0.142 * std::tanh(wavenumber(w) * 6.0) * wavelength(w), 1e-12);
+  EXPECT_DOUBLE_EQ(mccowanLimitHeight(w), 0.78 * 6.0);
+}
+
+std::vector<double> times(double dt, double t1) {
+  std::vector<double> t;
+  for (double x = 0; x <= t1; x += dt) t.push_back(x);
+  return t;
+}
+
+TEST(WaveAnalysis, ZeroUpCrossingHeightsOfASine) {
+  const auto t = times(0.01, 40.0);
+  std::vector<double> z;
+  for (double x : t) z.push_back(6.0 + 0.7 * std::sin(2 * M_PI * x / 4.0) + 0.05 * std::cos(4 * M_PI * x / 4.0));
+  const WaveStatistics s = waveStatistics(t, z, 8.0, 36.0);
+  EXPECT_EQ(s.waves, 6);
+  EXPECT_NEAR(s.meanLevel, 6.0, 0.01);
+  // Crest minus trough of 0.7 sin + 0.05 cos 2x: the cos term lowers crest and trough alike
+  // (both sit where cos 2x = -1), so the height stays 1.4 up to the sampling step.
+  EXPECT_NEAR(s.meanHeight, 1.4, 2e-3);
+  EXPECT_NEAR(s.maxHeight, 1.4, 2e-3);
+  EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 1, 8.0, 36.0), 0.7, 1e-9);
+  EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 2, 8.0, 36.0), 0.05, 1e-9);
+}
+
+TEST(WaveAnalysis, MansardFunkeRecoversIncidentAndReflectedWaves) {
+  const double k = 2 * M_PI / 23.1, T = 4.0, w = 2 * M_PI / T, ai = 0.75, ar = 0.12;
+  const std::vector<double> x{30.0, 32.3, 36.9};
+  const auto t = times(0.02, 60.0);
+  std::vector<std::vector<double>> levels(3);
+  for (size_t p = 0; p < 3; ++p)
+    for (double s : t) levels[p].push_back(ai * std::cos(k * x[p] - w * s) + ar * std::cos(-k * x[p] - w * s + 0.4));
+  const ReflectionAnalysis r = separateIncidentReflected(t, levels, x, k, T, 10.0, 50.0);
+  EXPECT_NEAR(r.incidentAmplitude, ai, 1e-9);
+  EXPECT_NEAR(r.reflectedAmplitude, ar, 1e-9);
+  EXPECT_NEAR(r.coefficient, ar / ai, 1e-9);
+}
+
+}  // namespace
