@@ -17,7 +17,10 @@ namespace sph::cuda {
 constexpr int kBlock = 256;
 constexpr int kEvalBlock = 128;  // threads per block of the force evaluations
 #ifndef SPHFLUME_LIST_CAP
-#define SPHFLUME_LIST_CAP 40
+#define SPHFLUME_LIST_CAP 32
+#endif
+#ifndef SPHFLUME_EVAL_MIN_BLOCKS
+#define SPHFLUME_EVAL_MIN_BLOCKS 1  // blocks per SM the register budget must allow
 #endif
 constexpr int kListCap = SPHFLUME_LIST_CAP;  // neighbours buffered per thread before they are processed
 
@@ -184,8 +187,10 @@ struct EvalArgs {
 // fused in, since it needs only the particle's own rates and the state at t^n, which no
 // thread of this evaluation reads.
 template <class K, bool Delta, bool Second>
-__global__ void __launch_bounds__(kEvalBlock) interactKernel(const EvalArgs<K> a) {
-  __shared__ unsigned list[kListCap][kEvalBlock];
+__global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interactKernel(const EvalArgs<K> a) {
+  // Buffered neighbours: (stencil row << 14) | offset from the row's first candidate, 2 bytes
+  // each, so the buffer leaves most of the SM's 256 KB to L1 (which caches the neighbours).
+  __shared__ unsigned short list[kListCap][kEvalBlock];
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   const unsigned tid = threadIdx.x;
   float maxAcc2 = 0.f, maxVisc = 0.f, maxSpeed2 = 0.f;
@@ -201,11 +206,11 @@ __global__ void __launch_bounds__(kEvalBlock) interactKernel(const EvalArgs<K> a
     const float4* __restrict__ vrp = a.vrp;
     Rates<2> out = zeroRates<2>();
     int len = 0;
+    unsigned rowBase0 = 0, rowBase1 = 0, rowBase2 = 0;
     // The CPU's loop body after the distance cut.
-    auto pair = [&](unsigned j) {
-      const Vec<2> rij = ri - toVec(pos[j]);
+    auto pair = [&](const float2 pj, const float4 vj4) {
+      const Vec<2> rij = ri - toVec(pj);
       const float r2 = dot(rij, rij);
-      const float4 vj4 = vrp[j];
       const bool fluidJ = isFluid(vj4.z);
       if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
       ++count;
@@ -219,16 +224,58 @@ __global__ void __launch_bounds__(kEvalBlock) interactKernel(const EvalArgs<K> a
       addFluidPair(p, rij, r2, F, vij, rhoI, rhoJ, pTermI, vj4.w, out);
       if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
     };
+    auto decode = [&](unsigned e) {
+      const unsigned row = e >> 14, off = e & 0x3fffu;
+      return (row == 0 ? rowBase0 : row == 1 ? rowBase1 : rowBase2) + off;
+    };
     auto flush = [&]() {
-      for (int k = 0; k < len; ++k) pair(list[k][tid]);
+      int k = 0;
+      for (; k + 2 <= len; k += 2) {  // two neighbours' loads in flight
+        const unsigned j0 = decode(list[k][tid]), j1 = decode(list[k + 1][tid]);
+        const float2 p0 = pos[j0], p1 = pos[j1];
+        const float4 v0 = vrp[j0], v1 = vrp[j1];
+        pair(p0, v0);
+        pair(p1, v1);
+      }
+      if (k < len) {
+        const unsigned j = decode(list[k][tid]);
+        pair(pos[j], vrp[j]);
+      }
       len = 0;
     };
-    forEachCandidate(a.grid, a.cellStart, ri, [&](unsigned j) {
-      const Vec<2> rij = ri - toVec(pos[j]);
-      const float r2 = dot(rij, rij);
-      if (r2 >= a.support2 || static_cast<int>(j) == i) return;
-      list[len][tid] = j;
-      if (++len == kListCap) flush();
+    int c[2];
+    a.grid.coords(ri, c);
+    int row = 0;
+    a.grid.forEachStencilRow(c, a.cellStart, [&](unsigned begin, unsigned end) {
+      if (row == 0) rowBase0 = begin;
+      if (row == 1) rowBase1 = begin;
+      if (row == 2) rowBase2 = begin;
+      const unsigned tag = static_cast<unsigned>(row) << 14;
+      auto test = [&](unsigned j, float2 pj) {
+        const Vec<2> rij = ri - toVec(pj);
+        const float r2 = dot(rij, rij);
+        if (r2 >= a.support2 || static_cast<int>(j) == i) return;
+        const unsigned off = j - begin;
+        if (off > 0x3fffu) {  // a row longer than 16384 particles (never in practice): no buffering
+          pair(pj, vrp[j]);
+          return;
+        }
+        list[len++][tid] = static_cast<unsigned short>(tag | off);
+      };
+      unsigned j = begin;
+      for (; j + 4 <= end; j += 4) {  // four candidates' loads in flight
+        if (len > kListCap - 4) flush();
+        const float2 p0 = pos[j], p1 = pos[j + 1], p2 = pos[j + 2], p3 = pos[j + 3];
+        test(j, p0);
+        test(j + 1, p1);
+        test(j + 2, p2);
+        test(j + 3, p3);
+      }
+      for (; j < end; ++j) {
+        if (len == kListCap) flush();
+        test(j, pos[j]);
+      }
+      ++row;
     });
     flush();
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();

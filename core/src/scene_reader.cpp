@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -314,6 +315,19 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
   return motion;
 }
 
+void addFaceProbes(Scene& sc, const Breakwater& bw, size_t row) {
+  const int count = int(std::floor((bw.zTop - bw.zBottom) / bw.faceProbeSpacing + 1e-9)) + 1;
+  for (const bool upstream : {true, false}) {
+    const double x = bw.rows[row] + (upstream ? -1.0 : 1.0) * (0.5 * bw.thickness + 0.5 * sc.dp);
+    for (int k = 0; k < count; ++k) {
+      const double z = bw.zBottom + k * bw.faceProbeSpacing;
+      std::ostringstream name;
+      name << bw.name << "_row" << row + 1 << (upstream ? "_up_z" : "_down_z") << std::fixed << std::setprecision(3) << z;
+      sc.probes.push_back({name.str(), {x, z}});
+    }
+  }
+}
+
 void readBreakwaters(FieldReader& r, Scene& sc) {
   const json& list = r.listOrEmpty("breakwaters");
   for (size_t i = 0; i < list.size(); ++i) {
@@ -333,6 +347,9 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
     bw.zBottom = b.number("z_bottom");
     bw.zTop = b.number("z_top");
     bw.runupGauges = b.boolean("runup_gauges", true);
+    bw.faceProbeSpacing = b.number("face_probe_spacing", 0.0);
+    if (bw.faceProbeSpacing < 0.0 || (bw.faceProbeSpacing > 0.0 && bw.faceProbeSpacing < sc.dp))
+      b.fail("face_probe_spacing", "must be 0 (no face probes) or at least dp = " + fmt(sc.dp));
     if (bw.zTop < bw.zBottom + bw.plateHeight) b.fail("z_top", "leaves no room for one plate above z_bottom");
     if (bw.gap < 3.0 * sc.dp - 1e-9)
       b.fail("gap", "= " + fmt(bw.gap) + " m is narrower than 3 dp = " + fmt(3 * sc.dp) +
@@ -354,6 +371,7 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
         requireInside(s.shape, sc, where + " plate '" + s.name + "'");
         sc.solids.push_back(std::move(s));
       }
+      if (bw.faceProbeSpacing > 0.0) addFaceProbes(sc, bw, k);
       if (bw.runupGauges) sc.gauges.push_back({"runup_" + bw.name + "_row" + std::to_string(k + 1), bw.rows[k] - 0.5 * bw.thickness - 2.0 * sc.h()});
     }
     sc.breakwaters.push_back(std::move(bw));

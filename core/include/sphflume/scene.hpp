@@ -78,6 +78,9 @@ struct Breakwater {
   std::vector<double> rows;
   double plateHeight = 0.0, gap = 0.0, thickness = 0.0, zBottom = 0.0, zTop = 0.0;
   bool runupGauges = true;  // adds "runup_<name>_row<r>" gauges 2h upstream of each row
+  // Adds probes "<name>_row<r>_<up|down>_z<z>" every faceProbeSpacing metres over
+  // zBottom..zTop, half a dp outside each face (the first fluid lattice column); 0: none.
+  double faceProbeSpacing = 0.0;
 };
 
 struct PhysicsSettings {
