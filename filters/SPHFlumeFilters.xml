@@ -34,6 +34,11 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Keep the contour where fluid makes up at least this share of the volume fraction (removes wall edges).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumAirSideFraction" command="SetMaximumAirSideFraction" number_of_elements="1"
+                            default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Keep the contour where the volume fraction 2h into its air side is at most this: removes the thin gaps SPH leaves along the bed and walls; 1 keeps every contour.</Documentation>
+      </DoubleVectorProperty>
 
       <StringVectorProperty name="DensityArrayName" command="SetDensityArrayName" number_of_elements="1"
                             default_values="Density" panel_visibility="advanced">

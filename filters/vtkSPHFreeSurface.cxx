@@ -31,6 +31,7 @@ vtkSPHFreeSurface::vtkSPHFreeSurface()
   : GridSpacingFactor(0.25)
   , ContourValue(0.5)
   , MinimumFluidShare(0.5)
+  , MaximumAirSideFraction(0.25)
   , DensityArrayName(nullptr)
   , TypeArrayName(nullptr)
   , FluidType(0)
@@ -172,12 +173,46 @@ int vtkSPHFreeSurface::RequestData(
   probe->Update();
   vtkNew<vtkPolyData> probed;
   probed->ShallowCopy(probe->GetOutput());
+
+  // The air side of each contour point: the volume fraction 2h away down its gradient. A
+  // real surface has air (about 0) there; the thin gaps SPH leaves between the water and
+  // walls or the bed (under 2h wide) have water or solid again.
+  vtkDataArray* c = field->GetPointData()->GetArray("VolumeFraction");
+  auto sample = [&](double x, double y) {
+    const double fi = (x - (lo[0] - pad)) / ds, fj = (y - (lo[1] - pad)) / ds;
+    const int i = std::max(0, std::min(nx - 2, int(std::floor(fi))));
+    const int j = std::max(0, std::min(nz - 2, int(std::floor(fj))));
+    const double u = std::max(0.0, std::min(1.0, fi - i)), v = std::max(0.0, std::min(1.0, fj - j));
+    auto at = [&](int a, int b) { return c->GetComponent(vtkIdType(b) * nx + a, 0); };
+    return (1 - u) * (1 - v) * at(i, j) + u * (1 - v) * at(i + 1, j) + (1 - u) * v * at(i, j + 1) + u * v * at(i + 1, j + 1);
+  };
+  vtkNew<vtkFloatArray> airSide;
+  airSide->SetName("AirSide");
+  airSide->SetNumberOfTuples(probed->GetNumberOfPoints());
+  for (vtkIdType k = 0; k < probed->GetNumberOfPoints(); ++k)
+  {
+    double q[3];
+    probed->GetPoint(k, q);
+    const double gx = (sample(q[0] + ds, q[1]) - sample(q[0] - ds, q[1])) / (2 * ds);
+    const double gy = (sample(q[0], q[1] + ds) - sample(q[0], q[1] - ds)) / (2 * ds);
+    const double g = std::hypot(gx, gy);
+    airSide->SetValue(k, g > 0 ? float(sample(q[0] - 2 * h * gx / g, q[1] - 2 * h * gy / g)) : 1.f);
+  }
+  probed->GetPointData()->AddArray(airSide);
   probed->GetPointData()->SetActiveScalars("FluidShare");
   vtkNew<vtkClipPolyData> clip;
   clip->SetInputData(probed);
   clip->SetValue(this->MinimumFluidShare);
+  clip->Update();
+  vtkNew<vtkPolyData> shared;
+  shared->ShallowCopy(clip->GetOutput());
+  shared->GetPointData()->SetActiveScalars("AirSide");
+  vtkNew<vtkClipPolyData> clipGaps;
+  clipGaps->SetInputData(shared);
+  clipGaps->SetValue(this->MaximumAirSideFraction);
+  clipGaps->InsideOutOn();
   vtkNew<vtkStripper> stripper;
-  stripper->SetInputConnection(clip->GetOutputPort());
+  stripper->SetInputConnection(clipGaps->GetOutputPort());
   stripper->JoinContiguousSegmentsOn();
   stripper->Update();
 
@@ -219,6 +254,7 @@ void vtkSPHFreeSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GridSpacingFactor: " << this->GridSpacingFactor << "\n";
   os << indent << "ContourValue: " << this->ContourValue << "\n";
   os << indent << "MinimumFluidShare: " << this->MinimumFluidShare << "\n";
+  os << indent << "MaximumAirSideFraction: " << this->MaximumAirSideFraction << "\n";
   os << indent << "FluidType: " << this->FluidType << "\n";
   os << indent << "SmoothingLength: " << this->SmoothingLength << "\n";
   os << indent << "ParticleMass: " << this->ParticleMass << "\n";

@@ -57,6 +57,15 @@ public:
 
   ///@{
   /**
+   * Keep the surface only where the volume fraction 2h into its air side is at most this.
+   * Default 0.25; 1 keeps every contour.
+   */
+  vtkSetClampMacro(MaximumAirSideFraction, double, 0.0, 1.0);
+  vtkGetMacro(MaximumAirSideFraction, double);
+  ///@}
+
+  ///@{
+  /**
    * Point arrays: density and particle type. Defaults Density, Type.
    */
   vtkSetStringMacro(DensityArrayName);
@@ -97,6 +106,7 @@ protected:
   double GridSpacingFactor;
   double ContourValue;
   double MinimumFluidShare;
+  double MaximumAirSideFraction;
   char* DensityArrayName;
   char* TypeArrayName;
   int FluidType;
