@@ -26,7 +26,8 @@ function(sphflume_pvbatch_test name)
       --source-dir "${PROJECT_SOURCE_DIR}"
       --cli "$<TARGET_FILE:sphflume>"
       --data "${sphflume_pvbatch_data}"
-      --out "${CMAKE_CURRENT_BINARY_DIR}/out_${name}")
+      --out "${CMAKE_CURRENT_BINARY_DIR}/out_${name}"
+      --pvbatch "${SPHFLUME_PVBATCH}")
   if(NOT arg_TIMEOUT)
     set(arg_TIMEOUT 120)
   endif()
@@ -48,3 +49,4 @@ sphflume_pvbatch_test(earlier_time)
 sphflume_pvbatch_test(errors)
 sphflume_pvbatch_test(dualsphysics)
 sphflume_pvbatch_test(screenshot RENDER)
+sphflume_pvbatch_test(run_scene)

@@ -22,6 +22,7 @@ def args():
     p.add_argument("--cli", default="")
     p.add_argument("--data", default="")
     p.add_argument("--out", default="")
+    p.add_argument("--pvbatch", default="pvbatch")
     a, _ = p.parse_known_args(sys.argv[1:])
     return a
 
