@@ -7,6 +7,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "sphflume/frame_writer.hpp"
@@ -22,7 +24,8 @@ const char* kUsageText =
     "usage:\n"
     "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR] [--frames]\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
-    "  sphflume analyze GAUGES.csv [--from T0] [--to T1]   wave statistics of each column, as JSON\n"
+    "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3 --scene SCENE.json]\n"
+    "           wave statistics of each column and, with three gauges, Mansard-Funke reflection, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
     "            4 run stopped as unstable (results so far are written), 5 output not writable\n";
 
@@ -32,6 +35,7 @@ struct Args {
   sph::BackendChoice backend;
   bool frames = false;          // run: write particle frames every output interval
   double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
+  std::string reflection, sceneForAnalysis;  // analyze: three gauge names, the scene they are in
 };
 
 Args parseArgs(int argc, char** argv) {
@@ -58,6 +62,10 @@ Args parseArgs(int argc, char** argv) {
       a.out = value;
     } else if ((flag == "--from" || flag == "--to") && a.command == "analyze") {
       (flag == "--from" ? a.from : a.to) = std::stod(value);
+    } else if (flag == "--reflection" && a.command == "analyze") {
+      a.reflection = value;
+    } else if (flag == "--scene" && a.command == "analyze") {
+      a.sceneForAnalysis = value;
     } else {
       throw std::invalid_argument("unknown option '" + flag + "' for " + a.command);
     }
@@ -201,6 +209,29 @@ int run(const Args& a, const sph::Scene& sc) {
   return code;
 }
 
+// Mansard-Funke separation at three named gauges of the scene, at its wavemaker's wave.
+nlohmann::json reflection(const Args& a, const sph::SampleTable& t) {
+  if (a.sceneForAnalysis.empty()) throw std::invalid_argument("--reflection needs --scene SCENE.json for the gauge positions and the wave");
+  const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
+  const sph::PistonWave* wave = nullptr;
+  for (const sph::Solid& s : sc.solids)
+    if (s.motion && s.motion->wave) wave = &*s.motion->wave;
+  if (!wave) throw std::invalid_argument("scene " + a.sceneForAnalysis + " has no wavemaker to take the wave period from");
+  std::vector<std::vector<double>> levels;
+  std::vector<double> x;
+  std::stringstream names(a.reflection);
+  for (std::string name; std::getline(names, name, ',');) {
+    auto g = std::find_if(sc.gauges.begin(), sc.gauges.end(), [&](const sph::Gauge& x) { return x.name == name; });
+    if (g == sc.gauges.end()) throw std::invalid_argument("--reflection: no gauge '" + name + "' in " + a.sceneForAnalysis);
+    x.push_back(g->x);
+    levels.push_back(t.column(name));
+  }
+  const sph::ReflectionAnalysis r =
+      sph::separateIncidentReflected(t.column(0), levels, x, sph::wavenumber(wave->wave), wave->wave.period, a.from, a.to);
+  return {{"gauges", a.reflection}, {"incident_height", 2 * r.incidentAmplitude}, {"reflected_height", 2 * r.reflectedAmplitude},
+          {"coefficient", r.coefficient}};
+}
+
 // Wave statistics (zero up-crossing) of every column of a gauges.csv, for scripts.
 int analyze(const Args& a) {
   const sph::SampleTable t = sph::readSampleTable(a.scene);
@@ -220,6 +251,7 @@ int analyze(const Args& a) {
                                     {"max_height", num(s.maxHeight)}, {"waves", s.waves},
                                     {"min", num(lo)},                 {"max", num(hi)}};
   }
+  if (!a.reflection.empty()) out["reflection"] = reflection(a, t);
   std::cout << out.dump(2) << "\n";
   return kOk;
 }

@@ -159,15 +159,21 @@ void Simulation::step(double target) {
 void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
-  while (time_ < target - 1e-12) {
-    step(target);
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - lastReport > std::chrono::seconds(1)) {
-      lastReport = now;
-      progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
+  auto addWall = [&] { wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  try {
+    while (time_ < target - 1e-12) {
+      step(target);
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && now - lastReport > std::chrono::seconds(1)) {
+        lastReport = now;
+        progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
+      }
     }
+  } catch (const RunError&) {
+    addWall();  // the time spent until the stop still counts
+    throw;
   }
-  wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  addWall();
 }
 
 void Simulation::advanceSteps(long n) {

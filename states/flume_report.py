@@ -1,0 +1,182 @@
+# sph-flume: the seed paper's study, end to end. Runs the empty flume and the breakwater
+# variants through the ParaView pipeline (pvbatch states/run_scene.py: the SPH Flume source
+# and the free-surface, wave-gauge and plate-pressure filters), then compares them:
+# transmission coefficient Kt = H_t / H_empty at the gauge 10 m behind the structure,
+# run-up on the upstream row, reflection in front of it (Mansard & Funke), hydrographs,
+# velocity snapshots near the plates and pressure profiles on the plate faces, collected in
+# OUT/report.md.
+#
+#   /usr/bin/python3 states/flume_report.py [--dp 0.025] [--end-time 30] [--variants A B]
+#       [--backend auto|cpu|cuda] [--out out/flume] [--set key=value]...
+#
+# Each run's own files stay in OUT/<scene>/ (see run_scene.py). Numbers come from the core
+# (`sphflume analyze`), so they match the command line and the filters.
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(HERE)
+SCENES = os.path.join(HERE, "scenes")
+SPHFLUME = os.path.join(REPO, "build", "core", "sphflume")
+PAPER_MAX_TRANSMITTED = {"A": 0.65, "B": 0.95}  # m, Rosic et al. (2021), for H = 1.5 m
+
+
+def parse():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("--dp", type=float, default=0.025)
+    p.add_argument("--end-time", type=float, default=30.0)
+    p.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
+                   help="time window of the wave statistics (default: the last 8 s, two periods)")
+    p.add_argument("--variants", nargs="*", default=["A", "B"], choices=["A", "B"])
+    p.add_argument("--backend", default="auto", choices=["auto", "cpu", "cuda"])
+    p.add_argument("--threads", type=int, default=0)
+    p.add_argument("--out", default=os.path.join(REPO, "out", "flume"))
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override for every scene")
+    p.add_argument("--sphflume", default=SPHFLUME)
+    return p.parse_args()
+
+
+def scene_overrides(a, variant):
+    sets = list(a.set)
+    if variant:
+        # Plates must be at least 2 dp thick to be watertight on the lattice; face probes at
+        # least dp apart.
+        sets.append("breakwaters.0.thickness=%g" % max(0.1, 2 * a.dp))
+        sets.append("breakwaters.0.face_probe_spacing=%g" % max(0.1, a.dp))
+    return sets
+
+
+def run_scene(a, scene, variant):
+    out = os.path.join(a.out, scene)
+    cmd = ["pvbatch", os.path.join(HERE, "run_scene.py"), "--scene", os.path.join(SCENES, scene + ".json"), "--out", out,
+           "--dp", str(a.dp), "--end-time", str(a.end_time), "--backend", a.backend, "--threads", str(a.threads),
+           "--window", str(a.window[0]), str(a.window[1])]
+    if variant:
+        cmd += ["--plates", variant + "_row*", "--snapshots", "14", "16", "18", "22"]
+    for s in scene_overrides(a, variant):
+        cmd += ["--set", s]
+    print("flume_report: running", scene, "(dp %g m, %g s)" % (a.dp, a.end_time), flush=True)
+    start = time.time()
+    subprocess.run(cmd, check=True)
+    return out, time.time() - start
+
+
+def analyze(a, out, scene):
+    cmd = [a.sphflume, "analyze", os.path.join(out, "gauges.csv"), "--from", str(a.window[0]), "--to", str(a.window[1]),
+           "--reflection", "mf1,mf2,mf3", "--scene", os.path.join(SCENES, scene + ".json")]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def columns(path):
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        rows = [[float(v) for v in line.split(",")] for line in f if line.strip()]
+    return {name: [r[i] for r in rows] for i, name in enumerate(header)}
+
+
+def plots(a, results):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
+    for name, r in results.items():
+        g = r["gauges"]
+        axes[0].plot(g["time"], g["input"], label=name)
+        axes[1].plot(g["time"], g["transmitted"], label=name)
+    axes[0].set_title("input hydrograph, x = 6 m (4 m in front of the piston)")
+    axes[1].set_title("output hydrograph, x = 54 m (10 m behind the downstream row)")
+    for ax in axes:
+        ax.set_ylabel("water level (m above the bed)")
+        ax.grid(True)
+        ax.legend()
+    axes[1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.out, "hydrographs.png"), dpi=110)
+    plt.close(fig)
+
+    for name, r in results.items():
+        if not r["variant"]:
+            continue
+        g = r["gauges"]
+        t = g["time"]
+        k = min(range(len(t)), key=lambda i: abs(t[i] - 22.0))
+        fig, axes = plt.subplots(1, 2, figsize=(10, 6), sharey=True)
+        csv_rows = ["row,face,z,pressure_Pa"]
+        for row, ax in ((1, axes[0]), (2, axes[1])):
+            for face, colour in (("up", "tab:blue"), ("down", "tab:orange")):
+                prefix = "%s_row%d_%s_z" % (r["variant"], row, face)
+                pts = sorted((float(c[len(prefix):]), g[c][k]) for c in g if c.startswith(prefix))
+                ax.plot([p / 1000.0 for _, p in pts], [z for z, _ in pts], colour, marker=".",
+                        label="upstream face" if face == "up" else "downstream face")
+                csv_rows += ["%d,%s,%g,%g" % (row, face, z, p) for z, p in pts]
+            ax.set_title("row %d at t = %.2f s" % (row, t[k]))
+            ax.set_xlabel("pressure (kPa)")
+            ax.grid(True)
+            ax.legend()
+        axes[0].set_ylabel("z (m above the bed)")
+        fig.suptitle("variant %s: pressure over depth on the plate faces" % r["variant"])
+        fig.tight_layout()
+        fig.savefig(os.path.join(a.out, "pressure_%s_t22.png" % r["variant"]), dpi=110)
+        plt.close(fig)
+        with open(os.path.join(a.out, "pressure_%s_t22.csv" % r["variant"]), "w") as f:
+            f.write("\n".join(csv_rows) + "\n")
+
+
+def main():
+    a = parse()
+    if a.window is None:
+        a.window = [max(0.0, a.end_time - 8.0), a.end_time]
+    os.makedirs(a.out, exist_ok=True)
+    results = {}
+    for scene, variant in [("flume_empty", "")] + [("breakwater_" + v, v) for v in a.variants]:
+        out, wall = run_scene(a, scene, variant)
+        stats = analyze(a, out, scene)
+        with open(os.path.join(out, "summary.json")) as f:
+            summary = json.load(f)
+        results[scene] = {"variant": variant, "out": out, "wall": wall, "stats": stats, "summary": summary,
+                          "gauges": columns(os.path.join(out, "gauges.csv"))}
+    empty = results["flume_empty"]["stats"]["columns"]["transmitted"]["mean_height"]
+    lines = ["# Breakwater study: transmission through two rows of plates", "",
+             "dp = %g m, %g s simulated, statistics over t = %g-%g s (zero up-crossing, mean crest-to-trough)."
+             % (a.dp, a.end_time, a.window[0], a.window[1]), "",
+             "| run | particles | backend | wall s | H at L1 (m) | H transmitted (m) | Kt | max transmitted H (m) | paper max (m) "
+             "| run-up H_P row 1 (m) | Kr in front |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for scene, r in results.items():
+        c = r["stats"]["columns"]
+        ht = c["transmitted"]["mean_height"]
+        kt = ht / empty if (ht and empty) else float("nan")
+        runup = c.get("runup_%s_row1" % r["variant"], {}).get("max")
+        runup_text = "%.2f" % (runup - 6.0) if runup is not None else "-"
+        r["kt"] = kt
+        lines.append("| %s | %d | %s | %.0f | %.2f | %.2f | %.2f | %.2f | %s | %s | %.2f |" % (
+            scene, r["summary"].get("particles", 0), r["summary"].get("backend", "?"), r["wall"], c["L1"]["mean_height"] or 0,
+            ht or 0, kt, c["transmitted"]["max_height"] or 0, PAPER_MAX_TRANSMITTED.get(r["variant"], "-"), runup_text,
+            r["stats"]["reflection"]["coefficient"]))
+    lines += ["", "Kt = H_t / H_empty: the transmitted height divided by the height at the same gauge in the empty flume "
+              "(same dp, same run), so numerical damping along the flume cancels. Run-up H_P: the highest water level 2h "
+              "upstream of the upstream row, above still water (6 m). Kr: reflection coefficient from gauges mf1-mf3 "
+              "(x = 30, 32.3, 36.9 m; Mansard & Funke 1980).", "",
+              "![hydrographs](hydrographs.png)", ""]
+    plots(a, results)
+    for v in a.variants:
+        lines += ["## Variant %s" % v, "", "![pressure](pressure_%s_t22.png)" % v, "",
+                  "Pressure profiles (CSV): `pressure_%s_t22.csv`. Velocity snapshots near the plates:" % v, ""]
+        for t in (14, 16, 18):
+            lines.append("![t = %d s](breakwater_%s/snapshot_velocity_%g.png)" % (t, v, t))
+        lines.append("")
+    with open(os.path.join(a.out, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    for scene, r in results.items():
+        if r["variant"]:
+            print("flume_report: variant %s: Kt = %.2f" % (r["variant"], r["kt"]))
+    print("flume_report: report in", os.path.join(a.out, "report.md"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
