@@ -51,3 +51,13 @@ sphflume_pvbatch_test(dualsphysics)
 sphflume_pvbatch_test(screenshot RENDER)
 sphflume_pvbatch_test(run_scene)
 sphflume_pvbatch_test(sloshing TIMEOUT 300)
+
+# C++ unit tests of the filters on small hand-made particle sets.
+find_package(GTest QUIET)
+if(GTest_FOUND AND TARGET SPHFlume::Filters)
+  include(GoogleTest)
+  add_executable(sphflume_filter_tests unit/test_filters.cxx)
+  target_link_libraries(sphflume_filter_tests PRIVATE SPHFlume::Filters sphflume_core
+    VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel GTest::gtest_main)
+  gtest_discover_tests(sphflume_filter_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS filters)
+endif()
