@@ -14,14 +14,16 @@ set_target_properties(sphflume_cuda PROPERTIES
 # The same formulas as the CPU (physics.hpp); by default division and square root use the
 # GPU's 2-ulp instructions instead of the correctly rounded (IEEE) sequences, which are ~10x
 # longer and dominated the pair loop (five divisions and one sqrt per pair): a rounding-level
-# difference that the parity tests cover (tests/gpu). No other fast-math (no FMA changes,
-# no approximate exp/pow: there are none). SPHFLUME_CUDA_IEEE=ON restores IEEE div/sqrt.
+# difference that the parity tests cover (tests/gpu). Denormals (|x| < 1.2e-38, far below any
+# quantity of a run) flush to zero, which removes the range fix-ups of those instructions.
+# No other fast-math (no FMA changes, no approximate exp/pow: there are none).
+# SPHFLUME_CUDA_IEEE=ON restores IEEE division, square root and denormals.
 # SPHFLUME_CUDA_VERBOSE=ON prints ptxas' register / spill report for each kernel.
 option(SPHFLUME_CUDA_IEEE "CUDA backend: correctly rounded division and square root" OFF)
 option(SPHFLUME_CUDA_VERBOSE "Print ptxas resource usage of the CUDA kernels" OFF)
 target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr -Xcompiler=-Wall>)
 if(NOT SPHFLUME_CUDA_IEEE)
-  target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false>)
+  target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-prec-div=false -prec-sqrt=false -ftz=true>)
 endif()
 if(SPHFLUME_CUDA_VERBOSE)
   target_compile_options(sphflume_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:-Xptxas=-v>)

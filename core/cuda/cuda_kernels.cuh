@@ -15,12 +15,15 @@
 namespace sph::cuda {
 
 constexpr int kBlock = 256;
-constexpr int kEvalBlock = 128;  // threads per block of the force evaluations
+#ifndef SPHFLUME_EVAL_BLOCK
+#define SPHFLUME_EVAL_BLOCK 128
+#endif
+constexpr int kEvalBlock = SPHFLUME_EVAL_BLOCK;  // threads per block of the force evaluations
 #ifndef SPHFLUME_LIST_CAP
 #define SPHFLUME_LIST_CAP 32
 #endif
 #ifndef SPHFLUME_EVAL_MIN_BLOCKS
-#define SPHFLUME_EVAL_MIN_BLOCKS 1  // blocks per SM the register budget must allow
+#define SPHFLUME_EVAL_MIN_BLOCKS 10  // blocks per SM the register budget must allow (48 registers at 128 threads)
 #endif
 constexpr int kListCap = SPHFLUME_LIST_CAP;  // neighbours buffered per thread before they are processed
 

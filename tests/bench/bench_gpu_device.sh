@@ -24,6 +24,12 @@ for w in $what; do
     bench*)
       sizes=${BENCH_SIZES:-0.25 1 4 16}
       timeout 400 "$bin/bench_gpu" "$scenes" $sizes 2>&1 | tee "$out/bench.md" ;;
+    ncu)
+      # One first-evaluation launch at 1 M particles under Nsight Compute (what bounds it).
+      timeout 150 ncu --kernel-name regex:interactKernel --launch-skip 40 --launch-count 1 --section SpeedOfLight \
+        --section MemoryWorkloadAnalysis --section WarpStateStats --section Occupancy --section LaunchStats \
+        --section ComputeWorkloadAnalysis "$bin/bench_gpu" "$scenes" 1 > "$out/ncu.txt" 2>&1
+      grep -E "interactKernel|Throughput|Pipe|Hit Rate|Occupancy|Stall|Issue|Warp Cycles|Registers|Shared Memory Config|L1/TEX|Duration|Bank" "$out/ncu.txt" | head -60 ;;
     variants)
       # A/B of the levers on 1 M and 4 M particles (same machine, same call).
       for v in "default:" "every-step-sort:SPHFLUME_CUDA_SORT_EVERY_STEP=1"; do
