@@ -101,6 +101,23 @@ def write_vtp(path, data):
     w.Write()
 
 
+def report_progress(src):
+    """Prints the source's progress (ParaView's progress bar) on the console, every 10 %."""
+    algo = src.GetClientSideObject()
+    state = {"last": -1}
+
+    def on_progress(obj, event):
+        step = int(obj.GetProgress() * 10)
+        if step != state["last"] and 0 < step < 10:
+            state["last"] = step
+            print("run_scene.py:   %d %% of the way to t = %g s" % (10 * step, state.get("t", 0.0)), flush=True)
+        if step >= 10 or step == 0:
+            state["last"] = -1
+
+    algo.AddObserver("ProgressEvent", on_progress)
+    return state
+
+
 def build(a):
     """The pipeline: source, free surface, wave gauges, plate pressures (when there are plates)."""
     src = SPHFlume(registrationName="SPH Flume", SceneFile=os.path.abspath(a.scene), Backend=a.backend,
@@ -231,6 +248,7 @@ def run(a):
     load_plugin(a.plugin)
     src, surface, gauges, plates = build(a)
     times = list(src.TimestepValues)
+    progress = report_progress(src) if a.out else {}
     if not a.out:
         show(src, surface, plates)
         return
@@ -244,6 +262,7 @@ def run(a):
     particles_pvd, surface_pvd, pressure_rows, force_rows, snapshots, profiles = [], [], [], [], [], None
     status = "ok"
     for k, t in enumerate(times):
+        progress["t"] = t
         src.UpdatePipeline(t)
         d = src.GetClientSideObject().GetOutputDataObject(0)
         run_status = d.GetFieldData().GetAbstractArray("RunStatus")

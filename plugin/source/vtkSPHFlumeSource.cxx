@@ -555,6 +555,9 @@ int vtkSPHFlumeSource::RequestData(
     }
     catch (const Aborted&)
     {
+      // Honoured: clear the request (without Modified(), which would restart the pipeline)
+      // so that asking again resumes the run.
+      this->AbortExecute = 0;
       in.UpdateSamples();
       vtkWarningMacro("SPH Flume: aborted at t = " << in.Sim->time() << " s; requesting the time again resumes the run");
       frame = nullptr;
