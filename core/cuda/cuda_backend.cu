@@ -63,9 +63,14 @@ class CudaBackend final : public Backend<2> {
     const float h = cfg_.physics.h;
     const float oldCell = 1.f / cfg_.grid.invCell;
     cellSize_ = 2.f * h * (1.f + kNeighbourSkin + margin);
-    grid_ = cfg_.grid;
-    grid_.invCell = 1.f / cellSize_;
-    for (int d = 0; d < 2; ++d) grid_.dims[d] = int(std::ceil(cfg_.grid.dims[d] * oldCell / cellSize_)) + 1;
+    grid_.ox = cfg_.grid.origin[0];
+    grid_.oz = cfg_.grid.origin[1];
+    grid_.cellZ = cellSize_;
+    grid_.cellX = cellSize_ / float(kSplitX);
+    grid_.invCellX = 1.f / grid_.cellX;
+    grid_.invCellZ = 1.f / grid_.cellZ;
+    grid_.nx = int(std::ceil(cfg_.grid.dims[0] * oldCell / grid_.cellX)) + 1;
+    grid_.nz = int(std::ceil(cfg_.grid.dims[1] * oldCell / grid_.cellZ)) + 1;
     keepMargin_ = cellSize_ - 2.f * h - 1.5f * h * kNeighbourSkin;
     if (!(keepMargin_ > 0.f)) sortEveryStep_ = true;
     numCells_ = grid_.numCells();
@@ -360,7 +365,6 @@ class CudaBackend final : public Backend<2> {
     a.toEnd = motion_ + parts_;
     a.dt = dt;
     a.binCell = binCell_;
-    a.cellSize = cellSize_;
     a.keepMargin = keepMargin_;
     a.id = s_.id;
     a.domainMin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]);
@@ -373,7 +377,7 @@ class CudaBackend final : public Backend<2> {
   }
 
   BackendConfig<2> cfg_;
-  CellGrid<2> grid_;  // the backend's grid (wider cells than cfg_.grid, see the constructor)
+  DeviceGrid grid_;  // the backend's grid (wider cells than cfg_.grid, see the constructor)
   float cellSize_ = 0.f, keepMargin_ = 0.f;
   bool sortEveryStep_ = false, needSort_ = true;
   long sorts_ = 0, sortsAtReset_ = 0;

@@ -43,6 +43,34 @@ struct DeviceMaxima {
 
 constexpr unsigned kTypeMask = 3u;
 
+#ifndef SPHFLUME_SPLIT_X
+#define SPHFLUME_SPLIT_X 2
+#endif
+constexpr int kSplitX = SPHFLUME_SPLIT_X;
+
+// The backend's cell grid: cells L wide in z and L / kSplitX in x (L >= 2h + margin), numbered
+// x fastest like CellGrid. The stencil is 2 kSplitX + 1 cells in x by 3 in z, so it still
+// reaches L around a particle in each direction, but covers (2 kSplitX + 1) / (3 kSplitX) of
+// the 3x3 stencil's area: 5/6 with kSplitX = 2, i.e. 17 % fewer candidates per particle.
+// Each stencil row is still one contiguous range of the sorted particles.
+struct DeviceGrid {
+  float ox, oz, cellX, cellZ, invCellX, invCellZ;
+  int nx, nz;
+  SPH_HD int numCells() const { return nx * nz; }
+  // Clamped to the grid, as CellGrid::coords.
+  SPH_HD void coords(float x, float z, int& cx, int& cz) const {
+    cx = int((x - ox) * invCellX);
+    cx = cx < 0 ? 0 : (cx >= nx ? nx - 1 : cx);
+    cz = int((z - oz) * invCellZ);
+    cz = cz < 0 ? 0 : (cz >= nz ? nz - 1 : cz);
+  }
+  SPH_HD unsigned cellOf(float x, float z) const {
+    int cx, cz;
+    coords(x, z, cx, cz);
+    return static_cast<unsigned>(cz * nx + cx);
+  }
+};
+
 SPH_HD Vec<2> toVec(float2 a) { return Vec<2>{{a.x, a.y}}; }
 SPH_HD float2 toF2(const Vec<2>& a) { return make_float2(a[0], a[1]); }
 // Density with the particle's kind in the sign bit (exact: only the sign bit changes).
@@ -102,7 +130,7 @@ __device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsi
 }
 
 // 1. Fault checks on the state at t^n (as the CPU's binAndSort) and the cell key of each particle.
-__global__ void __launch_bounds__(kBlock) binKernel(int n, CellGrid<2> grid, float2 dmin, float2 dmax, const float2* __restrict__ pos,
+__global__ void __launch_bounds__(kBlock) binKernel(int n, DeviceGrid grid, float2 dmin, float2 dmax, const float2* __restrict__ pos,
                                                     const float4* __restrict__ vrp, const unsigned* __restrict__ meta,
                                                     const unsigned* __restrict__ id, unsigned* __restrict__ keys,
                                                     unsigned* __restrict__ vals, DeviceMaxima* m) {
@@ -116,7 +144,7 @@ __global__ void __launch_bounds__(kBlock) binKernel(int n, CellGrid<2> grid, flo
     const unsigned long long key = (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(!finite) << 32) | id[i];
     atomicMax(&m->binFault, ~key);
   }
-  keys[i] = finite ? static_cast<unsigned>(grid.cellOf(toVec(r))) : 0u;
+  keys[i] = finite ? grid.cellOf(r.x, r.y) : 0u;
   vals[i] = static_cast<unsigned>(i);
 }
 
@@ -157,7 +185,7 @@ struct EvalArgs {
   int n;
   K kern;
   float support2;
-  CellGrid<2> grid;
+  DeviceGrid grid;
   PhysicsParams<2> phys;
   const unsigned* cellStart;
   const float2* pos;  // the state evaluated (t^n, or the predicted state)
@@ -174,7 +202,7 @@ struct EvalArgs {
   // evaluation 2: the cell each particle was binned into, and how far it may stray from it
   // before the next step needs a fresh sort (see CudaBackend::beginStep)
   const unsigned* binCell;
-  float cellSize, keepMargin;
+  float keepMargin;
   // evaluation 2: the next step's fault checks
   const unsigned* id;
   float2 domainMin, domainMax;
@@ -246,10 +274,8 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       }
       len = 0;
     };
-    int c[2];
-    a.grid.coords(ri, c);
     int row = 0;
-    a.grid.forEachStencilRow(c, a.cellStart, [&](unsigned begin, unsigned end) {
+    auto visitRow = [&](unsigned begin, unsigned end) {
       if (row == 0) rowBase0 = begin;
       if (row == 1) rowBase1 = begin;
       if (row == 2) rowBase2 = begin;
@@ -279,7 +305,16 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
         test(j, pos[j]);
       }
       ++row;
-    });
+    };
+    // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range.
+    int cx, cz;
+    a.grid.coords(ri[0], ri[1], cx, cz);
+    const int xLo = cx - kSplitX < 0 ? 0 : cx - kSplitX;
+    const int xHi = cx + kSplitX >= a.grid.nx ? a.grid.nx - 1 : cx + kSplitX;
+    for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+      if (zz < 0 || zz >= a.grid.nz) continue;
+      visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
+    }
     flush();
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
     if (!Second) {
@@ -318,11 +353,11 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       }
       // Still within its binned cell widened by keepMargin? Otherwise sort before next step.
       const unsigned cell = a.binCell[i];
-      const int cx = static_cast<int>(cell % static_cast<unsigned>(a.grid.dims[0]));
-      const int cz = static_cast<int>(cell / static_cast<unsigned>(a.grid.dims[0]));
-      const float x0 = a.grid.origin[0] + cx * a.cellSize, z0 = a.grid.origin[1] + cz * a.cellSize;
-      const bool keep = r[0] >= x0 - a.keepMargin && r[0] <= x0 + a.cellSize + a.keepMargin && r[1] >= z0 - a.keepMargin &&
-                        r[1] <= z0 + a.cellSize + a.keepMargin;
+      const int bx = static_cast<int>(cell % static_cast<unsigned>(a.grid.nx));
+      const int bz = static_cast<int>(cell / static_cast<unsigned>(a.grid.nx));
+      const float x0 = a.grid.ox + bx * a.grid.cellX, z0 = a.grid.oz + bz * a.grid.cellZ;
+      const bool keep = r[0] >= x0 - a.keepMargin && r[0] <= x0 + a.grid.cellX + a.keepMargin && r[1] >= z0 - a.keepMargin &&
+                        r[1] <= z0 + a.grid.cellZ + a.keepMargin;
       if (!keep) a.maxima->needSort = 1u;  // benign race: every writer stores 1
     }
   }
