@@ -44,14 +44,14 @@ struct DeviceMaxima {
 constexpr unsigned kTypeMask = 3u;
 
 #ifndef SPHFLUME_SPLIT_X
-#define SPHFLUME_SPLIT_X 2
+#define SPHFLUME_SPLIT_X 3
 #endif
 constexpr int kSplitX = SPHFLUME_SPLIT_X;
 
 // The backend's cell grid: cells L wide in z and L / kSplitX in x (L >= 2h + margin), numbered
 // x fastest like CellGrid. The stencil is 2 kSplitX + 1 cells in x by 3 in z, so it still
 // reaches L around a particle in each direction, but covers (2 kSplitX + 1) / (3 kSplitX) of
-// the 3x3 stencil's area: 5/6 with kSplitX = 2, i.e. 17 % fewer candidates per particle.
+// the 3x3 stencil's area: 7/9 with kSplitX = 3, i.e. 22 % fewer candidates per particle.
 // Each stencil row is still one contiguous range of the sorted particles.
 struct DeviceGrid {
   float ox, oz, cellX, cellZ, invCellX, invCellZ;
