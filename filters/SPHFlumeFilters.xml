@@ -86,7 +86,7 @@
         The level at x is sph-flume's gauge level (the height where the kernel-interpolated
         volume fraction drops below 1/2 above the bed), the same function the SPH Flume
         source samples with. Output 0: time and one level column per gauge (one row, or one
-        row per time step with ComputeOverAllTimeSteps). Output 1: per gauge the mean level,
+        row per time step with ComputeOverAllTimeSteps), then one pressure column per probe. Output 1: per gauge the mean level,
         the mean and maximum crest-to-trough wave height (zero up-crossing) in the window.
       </Documentation>
 
@@ -108,6 +108,14 @@
       <DoubleVectorProperty name="GaugePositions" command="AddGaugePosition" clean_command="RemoveAllGaugePositions"
                             repeat_command="1" number_of_elements_per_command="1" number_of_elements="0">
         <Documentation>More gauge x positions (m); their columns are named x=....</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseSceneProbes" command="SetUseSceneProbes" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also give the pressure at the scene's probes (the input's ProbeNames, ProbeX, ProbeZ fields), as the run's own sample table does.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Probes" command="AddProbe" clean_command="RemoveAllProbes"
+                            repeat_command="1" number_of_elements_per_command="2" number_of_elements="0">
+        <Documentation>More pressure probes, as x z pairs (m); their columns are named p(x,z). Pressure: Shepard-normalised kernel interpolation over fluid particles, the core's probe.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ComputeOverAllTimeSteps" command="SetComputeOverAllTimeSteps" number_of_elements="1"
                          default_values="0">
@@ -134,6 +142,10 @@
         <Documentation>Point array with the particle density (kg/m^3): Density for SPH Flume, Rhop for DualSPHysics.</Documentation>
       </StringVectorProperty>
 
+      <StringVectorProperty name="PressureArrayName" command="SetPressureArrayName" number_of_elements="1"
+                            default_values="Pressure" panel_visibility="advanced">
+        <Documentation>Point array with the particle pressure (Pa), for the probes: Pressure for SPH Flume, Press for DualSPHysics.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="TypeArrayName" command="SetTypeArrayName" number_of_elements="1"
                             default_values="Type" panel_visibility="advanced">
         <Documentation>Point array with the particle type; particles whose type is FluidType are fluid, the others boundary. Empty or absent: all fluid.</Documentation>

@@ -164,6 +164,9 @@ bool ParticleData::Load(vtkPointSet* input, const ParticleSettings& s, bool need
   this->GaugeNames.clear();
   this->GaugeX.clear();
   this->PartNames.clear();
+  this->ProbeNames.clear();
+  this->ProbeX.clear();
+  this->ProbeZ.clear();
   if (fd)
   {
     auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray("GaugeNames"));
@@ -176,6 +179,19 @@ bool ParticleData::Load(vtkPointSet* input, const ParticleSettings& s, bool need
         this->GaugeX.push_back(xs->GetComponent(i, 0));
       }
     }
+    auto* pnames = vtkStringArray::SafeDownCast(fd->GetAbstractArray("ProbeNames"));
+    vtkDataArray* px = fd->GetArray("ProbeX");
+    vtkDataArray* pz = fd->GetArray("ProbeZ");
+    if (pnames && px && pz && pnames->GetNumberOfValues() == px->GetNumberOfTuples() &&
+      px->GetNumberOfTuples() == pz->GetNumberOfTuples())
+    {
+      for (vtkIdType i = 0; i < pnames->GetNumberOfValues(); ++i)
+      {
+        this->ProbeNames.push_back(pnames->GetValue(i));
+        this->ProbeX.push_back(px->GetComponent(i, 0));
+        this->ProbeZ.push_back(pz->GetComponent(i, 0));
+      }
+    }
     if (auto* parts = vtkStringArray::SafeDownCast(fd->GetAbstractArray("PartNames")))
     {
       for (vtkIdType i = 0; i < parts->GetNumberOfValues(); ++i)
@@ -183,6 +199,22 @@ bool ParticleData::Load(vtkPointSet* input, const ParticleSettings& s, bool need
         this->PartNames.push_back(parts->GetValue(i));
       }
     }
+  }
+  return true;
+}
+
+bool ParticleData::LoadPressure(vtkPointSet* input, const std::string& name, std::string& error)
+{
+  vtkDataArray* a = input->GetPointData()->GetArray(name.c_str());
+  if (!a || a->GetNumberOfComponents() != 1)
+  {
+    error = "no one-component point array '" + name + "' for the pressure (set the filter's pressure array name)";
+    return false;
+  }
+  this->Pressure.resize(this->Count);
+  for (size_t i = 0; i < this->Count; ++i)
+  {
+    this->Pressure[i] = float(a->GetComponent(vtkIdType(i), 0));
   }
   return true;
 }

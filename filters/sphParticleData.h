@@ -39,6 +39,9 @@ public:
   bool Load(vtkPointSet* input, const ParticleSettings& settings, bool needPressure, bool needPart,
     std::string& error);
 
+  // Reads the pressure array after Load(); false with a message.
+  bool LoadPressure(vtkPointSet* input, const std::string& name, std::string& error);
+
   // All particles; isFluid from the Type array (all fluid when there is no Type array).
   sph::ParticleView View() const;
   // The same with isFluid replaced by mask (one byte per particle).
@@ -58,8 +61,8 @@ public:
   // From the field data when present: the core's gauge scan range, gauges, part names.
   bool HasGaugeRange = false;
   double GaugeZMin = 0.0, GaugeZMax = 0.0;
-  std::vector<std::string> GaugeNames, PartNames;
-  std::vector<double> GaugeX;
+  std::vector<std::string> GaugeNames, PartNames, ProbeNames;
+  std::vector<double> GaugeX, ProbeX, ProbeZ;
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 };
   double Time = 0.0;
   bool HasTime = false;

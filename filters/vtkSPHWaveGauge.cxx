@@ -14,6 +14,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -22,11 +23,12 @@
 struct vtkSPHWaveGauge::Internals
 {
   std::vector<double> Positions;
+  std::vector<std::array<double, 2>> Probes;
   // Walking the time steps.
   std::vector<double> InputTimes;
   size_t Current = 0;
-  std::vector<std::string> Names;
-  std::vector<double> X;
+  std::vector<std::string> Names, ProbeNames;
+  std::vector<double> X, ProbeX, ProbeZ;
   std::vector<std::vector<double>> Rows;
 };
 
@@ -34,6 +36,7 @@ vtkStandardNewMacro(vtkSPHWaveGauge);
 
 vtkSPHWaveGauge::vtkSPHWaveGauge()
   : UseSceneGauges(1)
+  , UseSceneProbes(1)
   , ComputeOverAllTimeSteps(0)
   , WindowStart(0.0)
   , WindowEnd(0.0)
@@ -41,6 +44,7 @@ vtkSPHWaveGauge::vtkSPHWaveGauge()
   , LevelZMax(0.0)
   , DensityArrayName(nullptr)
   , TypeArrayName(nullptr)
+  , PressureArrayName(nullptr)
   , FluidType(0)
   , SmoothingLength(0.0)
   , ParticleMass(0.0)
@@ -50,12 +54,29 @@ vtkSPHWaveGauge::vtkSPHWaveGauge()
   this->SetNumberOfOutputPorts(2);
   this->SetDensityArrayName("Density");
   this->SetTypeArrayName("Type");
+  this->SetPressureArrayName("Pressure");
 }
 
 vtkSPHWaveGauge::~vtkSPHWaveGauge()
 {
   this->SetDensityArrayName(nullptr);
   this->SetTypeArrayName(nullptr);
+  this->SetPressureArrayName(nullptr);
+}
+
+void vtkSPHWaveGauge::AddProbe(double x, double z)
+{
+  this->Internal->Probes.push_back({ x, z });
+  this->Modified();
+}
+
+void vtkSPHWaveGauge::RemoveAllProbes()
+{
+  if (!this->Internal->Probes.empty())
+  {
+    this->Internal->Probes.clear();
+    this->Modified();
+  }
 }
 
 void vtkSPHWaveGauge::AddGaugePosition(double x)
@@ -146,11 +167,28 @@ int vtkSPHWaveGauge::RequestData(
   {
     in.Names.clear();
     in.X.clear();
+    in.ProbeNames.clear();
+    in.ProbeX.clear();
+    in.ProbeZ.clear();
     in.Rows.clear();
     if (this->UseSceneGauges)
     {
       in.Names = p.GaugeNames;
       in.X = p.GaugeX;
+    }
+    if (this->UseSceneProbes)
+    {
+      in.ProbeNames = p.ProbeNames;
+      in.ProbeX = p.ProbeX;
+      in.ProbeZ = p.ProbeZ;
+    }
+    for (const auto& q : in.Probes)
+    {
+      std::ostringstream name;
+      name << "p(" << q[0] << "," << q[1] << ")";
+      in.ProbeNames.push_back(name.str());
+      in.ProbeX.push_back(q[0]);
+      in.ProbeZ.push_back(q[1]);
     }
     for (double x : in.Positions)
     {
@@ -160,7 +198,14 @@ int vtkSPHWaveGauge::RequestData(
       in.X.push_back(x);
     }
   }
-  if (in.X.empty())
+  if (!in.ProbeX.empty() && !p.LoadPressure(input, this->PressureArrayName ? this->PressureArrayName : "", error))
+  {
+    vtkErrorMacro("Wave gauge: " << error);
+    in.Current = 0;
+    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    return 0;
+  }
+  if (in.X.empty() && in.ProbeX.empty())
   {
     vtkErrorMacro("Wave gauge: no gauges: add gauge positions (the input names no scene gauges)");
     in.Current = 0;
@@ -188,6 +233,10 @@ int vtkSPHWaveGauge::RequestData(
   {
     row.push_back(index.waterLevel(x, zMin, zMax));
   }
+  for (size_t q = 0; q < in.ProbeX.size(); ++q)
+  {
+    row.push_back(index.probePressure(in.ProbeX[q], in.ProbeZ[q]));
+  }
   in.Rows.push_back(row);
 
   if (walking)
@@ -203,11 +252,15 @@ int vtkSPHWaveGauge::RequestData(
   }
 
   // Output 0: the levels.
-  std::vector<vtkNew<vtkDoubleArray>> cols(in.X.size() + 1);
+  std::vector<vtkNew<vtkDoubleArray>> cols(in.X.size() + in.ProbeX.size() + 1);
   cols[0]->SetName("time");
   for (size_t g = 0; g < in.X.size(); ++g)
   {
     cols[g + 1]->SetName(in.Names[g].c_str());
+  }
+  for (size_t q = 0; q < in.ProbeX.size(); ++q)
+  {
+    cols[in.X.size() + q + 1]->SetName(in.ProbeNames[q].c_str());
   }
   for (const auto& r : in.Rows)
   {
@@ -267,6 +320,8 @@ void vtkSPHWaveGauge::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "UseSceneGauges: " << this->UseSceneGauges << "\n";
+  os << indent << "UseSceneProbes: " << this->UseSceneProbes << "\n";
+  os << indent << "Probes: " << this->Internal->Probes.size() << "\n";
   os << indent << "GaugePositions:";
   for (double x : this->Internal->Positions)
   {

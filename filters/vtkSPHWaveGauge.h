@@ -9,9 +9,13 @@
  * the same particles.
  *
  * Gauges: the scene's (field arrays GaugeNames/GaugeX, when UseSceneGauges is on) and
- * the x positions added with AddGaugePosition.
+ * the x positions added with AddGaugePosition. Probes: the scene's (ProbeNames, ProbeX,
+ * ProbeZ, when UseSceneProbes is on) and the points added with AddProbe; their pressure
+ * is the core's sph::GaugeIndex::probePressure (Shepard-normalised over fluid particles).
  *
- * Output 0 (vtkTable): column "time", then one level column per gauge (m). One row for
+ * Output 0 (vtkTable): column "time", then one level column per gauge (m), then one
+ * pressure column per probe (Pa): for the SPH Flume source, the columns of its own sample
+ * table (output 1), with the same values at its output times. One row for
  * the input's current time; with ComputeOverAllTimeSteps, one row per input time step
  * (the hydrograph), gathered by walking the time steps (RequestUpdateExtent and
  * CONTINUE_EXECUTING) in one update.
@@ -60,6 +64,23 @@ public:
 
   ///@{
   /**
+   * Probe points (x, z in m) for pressures, in addition to the scene's probes.
+   */
+  void AddProbe(double x, double z);
+  void RemoveAllProbes();
+  ///@}
+
+  ///@{
+  /**
+   * Use the probes the input's field data names (ProbeNames, ProbeX, ProbeZ). Default on.
+   */
+  vtkSetMacro(UseSceneProbes, vtkTypeBool);
+  vtkGetMacro(UseSceneProbes, vtkTypeBool);
+  vtkBooleanMacro(UseSceneProbes, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /**
    * Walk all input time steps and output the hydrograph. Default off.
    */
   vtkSetMacro(ComputeOverAllTimeSteps, vtkTypeBool);
@@ -90,12 +111,15 @@ public:
 
   ///@{
   /**
-   * Point arrays: density (kg/m^3) and particle type. Defaults Density, Type.
+   * Point arrays: density (kg/m^3), particle type and pressure (Pa, for probes only).
+   * Defaults Density, Type, Pressure.
    */
   vtkSetStringMacro(DensityArrayName);
   vtkGetStringMacro(DensityArrayName);
   vtkSetStringMacro(TypeArrayName);
   vtkGetStringMacro(TypeArrayName);
+  vtkSetStringMacro(PressureArrayName);
+  vtkGetStringMacro(PressureArrayName);
   ///@}
 
   ///@{
@@ -129,6 +153,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkTypeBool UseSceneGauges;
+  vtkTypeBool UseSceneProbes;
   vtkTypeBool ComputeOverAllTimeSteps;
   double WindowStart;
   double WindowEnd;
@@ -136,6 +161,7 @@ protected:
   double LevelZMax;
   char* DensityArrayName;
   char* TypeArrayName;
+  char* PressureArrayName;
   int FluidType;
   double SmoothingLength;
   double ParticleMass;
