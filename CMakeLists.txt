@@ -21,6 +21,24 @@ endif()
 add_subdirectory(core)
 
 if(SPHFLUME_PLUGIN)
+  # Debian's paraview-dev config needs these headers from other -dev packages; without them
+  # find_package(ParaView) fails hard, so look first and say what to install.
+  set(sphflume_pv_missing)
+  foreach(pair "double-conversion/double-conversion.h:libdouble-conversion-dev" "lzma.h:liblzma-dev"
+               "expat.h:libexpat1-dev" "zlib.h:zlib1g-dev" "mpi.h:libopenmpi-dev")
+    string(REPLACE ":" ";" pair "${pair}")
+    list(GET pair 0 header)
+    list(GET pair 1 package)
+    string(MAKE_C_IDENTIFIER "SPHFLUME_HAVE_${header}" var)
+    find_path(${var} ${header} PATHS /usr/include /usr/lib/x86_64-linux-gnu/openmpi/include)
+    if(NOT ${var})
+      list(APPEND sphflume_pv_missing ${package})
+    endif()
+  endforeach()
+endif()
+if(SPHFLUME_PLUGIN AND sphflume_pv_missing AND EXISTS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11)
+  message(WARNING "sph-flume: not building the ParaView plugin: install ${sphflume_pv_missing}")
+elseif(SPHFLUME_PLUGIN)
   # Debian's ParaView is built with MPI: its VTK::mpi target names MPI::MPI_C, which must
   # exist before anything links ParaView (libopenmpi-dev).
   enable_language(C)
