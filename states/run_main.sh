@@ -1,9 +1,7 @@
 #!/usr/bin/env bash
-# The README's main job: setup, build, then run the default scene on the CPU and report.
+# The README's main job: setup and build, then the seed's variant A in a compact flume through
+# the ParaView pipeline (pvbatch), printing the transmission coefficient Kt and the report.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 bash "$root/states/setup.sh"
-out="$root/out/dam_break"
-"$root/build/core/sphflume" run "$root/states/scenes/dam_break.json" --out "$out"
-echo "summary: $out/summary.json"
-echo "gauges:  $out/gauges.csv"
+/usr/bin/python3 "$root/states/flume_report.py" --quick --out "$root/out/main"
