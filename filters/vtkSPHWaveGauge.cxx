@@ -145,6 +145,13 @@ int vtkSPHWaveGauge::RequestData(
   vtkTable* levels = vtkTable::GetData(outputVector, 0);
   vtkTable* stats = vtkTable::GetData(outputVector, 1);
   const bool walking = this->ComputeOverAllTimeSteps && !in.InputTimes.empty();
+  if (walking && in.Current != 0 && !request->Has(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING()))
+  {
+    // A new update while an earlier walk was cut short (an upstream error): start over.
+    in.Current = 0;
+    request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
+    return 1;
+  }
 
   sphvtk::ParticleSettings s;
   s.densityArray = this->DensityArrayName ? this->DensityArrayName : "";

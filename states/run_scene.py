@@ -61,7 +61,10 @@ def parse(argv):
     p.add_argument("--snapshots", type=float, nargs="*", default=None, help="times of the velocity snapshots")
     p.add_argument("--render", action="store_true", help="also save a ParaView screenshot (needs X: xvfb-run)")
     p.add_argument("--plugin", default="")
-    p.add_argument("--memory-mb", type=float, default=2048.0, help="frame memory budget of the source")
+    p.add_argument("--memory-mb", type=float, default=2048.0,
+                   help="frame memory budget of the source (raised, up to half the RAM, to keep every frame)")
+    p.add_argument("--particles-every", type=int, default=1, metavar="N",
+                   help="write the particles of every N-th frame only (0: none)")
     a, _ = p.parse_known_args(argv)
     return a
 
@@ -260,20 +263,37 @@ def run(a):
     profile_index = max(snap_index)
     started = time.time()
     particles_pvd, surface_pvd, pressure_rows, force_rows, snapshots, profiles = [], [], [], [], [], None
+    frames, last = 0, 0.0
     status = "ok"
+    stats_ok = True
     for k, t in enumerate(times):
         progress["t"] = t
         src.UpdatePipeline(t)
         d = src.GetClientSideObject().GetOutputDataObject(0)
+        if k == 0:
+            # Keep every frame when memory allows, so that the statistics pass below walks
+            # kept frames instead of running the scene again.
+            need_mb = 1.2 * len(times) * d.GetActualMemorySize() / 1024.0
+            ram_mb = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2.0 ** 20
+            if need_mb > a.memory_mb:
+                if need_mb <= 0.5 * ram_mb:
+                    src.FrameMemoryBudget = need_mb
+                else:
+                    stats_ok = False
+                    print("run_scene.py: %d frames need %.0f MB, more than half the RAM: no wave-statistics pass"
+                          % (len(times), need_mb), file=sys.stderr)
         run_status = d.GetFieldData().GetAbstractArray("RunStatus")
         run_status = run_status.GetValue(0) if run_status else "no output"
         if run_status != "ok":
             status = run_status
             print("run_scene.py: the run stopped: %s" % status, file=sys.stderr)
             break
-        name = "particles/particles_%04d.vtp" % k
-        write_vtp(os.path.join(out, name), d)
-        particles_pvd.append((t, name))
+        if a.particles_every > 0 and (k % a.particles_every == 0 or k == len(times) - 1):
+            name = "particles/particles_%04d.vtp" % k
+            write_vtp(os.path.join(out, name), d)
+            particles_pvd.append((t, name))
+        frames = k + 1
+        last = t
         surface.UpdatePipeline(t)
         name = "free_surface/free_surface_%04d.vtp" % k
         write_vtp(os.path.join(out, name), surface.GetClientSideObject().GetOutputDataObject(0))
@@ -301,7 +321,6 @@ def run(a):
     write_pvd(os.path.join(out, "particles.pvd"), particles_pvd)
     write_pvd(os.path.join(out, "free_surface.pvd"), surface_pvd)
 
-    last = particles_pvd[-1][0] if particles_pvd else 0.0
     samples = columns(src.GetClientSideObject().GetOutputDataObject(1))
     write_csv(os.path.join(out, "gauges.csv"), samples)
     files = ["particles.pvd", "free_surface.pvd", "gauges.csv"]
@@ -318,7 +337,7 @@ def run(a):
 
     # Wave statistics over the output frames, walked by the filter (kept frames: no rerun).
     stats = None
-    if status == "ok" and len(samples) > 1:
+    if status == "ok" and stats_ok and len(samples) > 1:
         gauges.ComputeOverAllTimeSteps = 1
         gauges.WindowStart, gauges.WindowEnd = a.window
         gauges.UpdatePipeline()
@@ -336,12 +355,12 @@ def run(a):
         files.append("render_%g.png" % last)
 
     summary = {"scene": os.path.abspath(a.scene), "overrides": a.set, "backend": a.backend, "status": status,
-               "frames": len(particles_pvd), "last_time": last, "wall_s": wall, "files": files}
+               "frames": frames, "last_time": last, "wall_s": wall, "files": files}
     if stats:
         summary["wave_statistics"] = stats
     with open(os.path.join(out, "summary.json"), "w") as f:
         json.dump(summary, f, indent=2)
-    print("run_scene.py: %d frames to t = %g s in %.1f s; results in %s" % (len(particles_pvd), last, wall, out))
+    print("run_scene.py: %d frames to t = %g s in %.1f s; results in %s" % (frames, last, wall, out))
     if status != "ok":
         raise SystemExit(4)
 
