@@ -63,6 +63,8 @@ def parse(argv):
     p.add_argument("--plugin", default="")
     p.add_argument("--memory-mb", type=float, default=2048.0,
                    help="frame memory budget of the source (raised, up to half the RAM, to keep every frame)")
+    p.add_argument("--surface-grid", type=float, default=0.5, metavar="FACTOR",
+                   help="free-surface grid spacing as a fraction of h (the filter's GridSpacingFactor)")
     p.add_argument("--particles-every", type=int, default=1, metavar="N",
                    help="write the particles of every N-th frame only (0: none)")
     a, _ = p.parse_known_args(argv)
@@ -126,7 +128,7 @@ def build(a):
     src = SPHFlume(registrationName="SPH Flume", SceneFile=os.path.abspath(a.scene), Backend=a.backend,
                    Threads=a.threads, Dp=a.dp, EndTime=a.end_time, OutputInterval=a.output_interval,
                    Overrides=list(a.set), FrameMemoryBudget=a.memory_mb)
-    surface = SPHFreeSurface(registrationName="Free Surface", Input=src)
+    surface = SPHFreeSurface(registrationName="Free Surface", Input=src, GridSpacingFactor=a.surface_grid)
     gauges = SPHWaveGauge(registrationName="Wave Gauges", Input=src)
     plates = None
     src.UpdatePipelineInformation()

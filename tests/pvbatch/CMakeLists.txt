@@ -53,6 +53,7 @@ sphflume_pvbatch_test(run_scene)
 sphflume_pvbatch_test(abort)
 sphflume_pvbatch_test(moving)
 sphflume_pvbatch_test(breakwater)
+sphflume_pvbatch_test(state_gui RENDER)
 sphflume_pvbatch_test(sloshing TIMEOUT 300)
 
 # C++ unit tests of the filters on small hand-made particle sets.
