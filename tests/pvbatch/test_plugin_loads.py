@@ -14,3 +14,10 @@ for prop in ("SceneFile", "Dp", "EndTime", "OutputInterval", "Backend", "Overrid
     T.check(doc is not None and len(doc.GetDescription().strip()) > 20, "%s is documented" % prop)
 T.check(src.GetXMLLabel() == "SPH Flume", "the source is labelled 'SPH Flume'")
 T.check(list(src.Backend.Available) == ["auto", "cpu", "cuda"], "Backend offers auto, cpu, cuda")
+
+# Every property of the filters is documented too (the Python help() and the GUI tooltips).
+for name in ("SPHFreeSurface", "SPHWaveGauge", "SPHPlatePressure"):
+    f = globals()[name](Input=src)
+    undocumented = [p for p in f.ListProperties()
+                    if f.GetProperty(p).GetDocumentation() is None or not f.GetProperty(p).GetDocumentation().GetDescription().strip()]
+    T.check(not undocumented, "every property of %s is documented %s" % (name, undocumented or ""))
