@@ -465,10 +465,15 @@ int vtkSPHFlumeSource::RequestInformation(
 }
 
 int vtkSPHFlumeSource::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+  vtkInformation* request, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   Internals& in = *this->Internal;
-  vtkInformation* info0 = outputVector->GetInformationObject(0);
+  // The time asked on the port that asked (a spreadsheet may show only the samples).
+  int port = request->Has(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    ? request->Get(vtkDemandDrivenPipeline::FROM_OUTPUT_PORT())
+    : 0;
+  port = port == 1 ? 1 : 0;
+  vtkInformation* info0 = outputVector->GetInformationObject(port);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   if (in.Key.empty() || in.Times.empty())
@@ -478,15 +483,15 @@ int vtkSPHFlumeSource::RequestData(
   }
 
   // The output time nearest to the request.
-  double request = in.Times.front();
+  double asked = in.Times.front();
   if (info0->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
   {
-    request = info0->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    asked = info0->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
   }
   size_t index = 0;
   for (size_t i = 1; i < in.Times.size(); ++i)
   {
-    if (std::fabs(in.Times[i] - request) < std::fabs(in.Times[index] - request))
+    if (std::fabs(in.Times[i] - asked) < std::fabs(in.Times[index] - asked))
     {
       index = i;
     }

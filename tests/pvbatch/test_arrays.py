@@ -43,3 +43,11 @@ T.check(set(cols) == {"time", "level_left", "level_middle", "level_right", "p_z0
         "a column per gauge and probe")
 T.check(len(cols["time"]) == 11 and abs(cols["time"][-1] - 0.2) < 1e-12,
         "samples every gauge_interval up to the frame time (%d rows)" % len(cols["time"]))
+
+# Asking output 1 alone (a spreadsheet showing only the samples) honours its own time.
+from vtkmodules.vtkCommonExecutionModel import vtkStreamingDemandDrivenPipeline as SDDP
+algo = src.GetClientSideObject()
+algo.GetOutputInformation(1).Set(SDDP.UPDATE_TIME_STEP(), 0.1)
+algo.Update(1)
+only = T.table_columns(algo.GetOutputDataObject(1))
+T.check(abs(only["time"][-1] - 0.1) < 1e-12, "output 1 asked alone at t = 0.1 s holds the samples up to 0.1 s")
