@@ -156,9 +156,14 @@ def show(src, surface, plates, t=None):
     ColorBy(d, ("POINTS", "Velocity", "Magnitude"))
     d.SetScalarBarVisibility(view, True)
     d.PointSize = 3.0
-    Show(surface, view)
+    sd = Show(surface, view)
+    sd.LineWidth = 2.0
+    # In front of the particles (the camera looks along +y), so that the line is not hidden.
+    b = src.GetDataInformation().GetBounds()
+    sd.Position = [0, -0.01 * max(b[1] - b[0], b[5] - b[4], 1e-3), 0]
     if plates:
         pd = Show(plates, view)
+        pd.Position = sd.Position
         ColorBy(pd, ("POINTS", "Pressure"))
         pd.LineWidth = 3.0
     d.RescaleTransferFunctionToDataRange(False, True)
