@@ -1,8 +1,10 @@
 // CUDA backend (2-D): the particle state lives on the GPU from upload() to download().
 // One step: bin + radix sort + gather (cell order), evaluation 1 with the dt maxima fused in,
 // one 48-byte device-to-host copy for StepMaxima, predictor, evaluation 2 with the corrector
-// fused in. The same stable order as the CPU's counting sort (CUB's radix sort is stable), so
-// both backends visit neighbours in the same order.
+// fused in. The cell sort (CUB's stable radix sort) runs only on steps where some particle
+// has neared the edge of the cell it was binned into (see the constructor), and the cells
+// differ from the CPU's (wider by a margin, and split in x: DeviceGrid), so the GPU visits the
+// same neighbours as the CPU, in an order that differs only within stencil rows.
 #include <cub/device/device_radix_sort.cuh>
 
 #include <chrono>
@@ -165,7 +167,7 @@ class CudaBackend final : public Backend<2> {
     return maximaFromHost();
   }
 
-  // Bin, radix sort (stable: the CPU's counting-sort order) and gather into cell order.
+  // Bin, radix sort (stable, by cell) and gather into cell order.
   void sortAndGather(float2 dmin, float2 dmax) {
     binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, grid_, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
     SPH_CUDA_CHECK_LAUNCH("binKernel");

@@ -210,8 +210,8 @@ struct EvalArgs {
   DeviceMaxima* maxima;
 };
 
-// 4./6. One force evaluation, a thread per particle gathering from its 3x3 cell stencil
-// (the CPU backend's loop, term for term, in the same order). The candidates that pass the
+// 4./6. One force evaluation, a thread per particle gathering from its (2 kSplitX + 1) x 3 cell
+// stencil (the CPU backend's loop body, term for term). The candidates that pass the
 // distance cut are first buffered in shared memory, then processed: the pair terms then run
 // about max-neighbours times per warp instead of max-candidates times (3.6x as many).
 // Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is

@@ -1,9 +1,10 @@
 // CUDA backend against the CPU backend (issue 3). Every GPU test skips when no usable GPU is
 // present (CI); the availability test runs everywhere.
 //
-// Tolerances (float32). Both backends sort particles into the same stable cell order and sum
-// the same terms in the same order, so they differ only by rounding: fused multiply-adds
-// placed differently by gcc and nvcc, and the last bit of a few operations. One evaluation
+// Tolerances (float32). Both backends sum the same terms over the same neighbours (the GPU's
+// cells are shaped differently, so the order within a stencil row can differ), so they differ
+// only by rounding: summation order, fused multiply-adds placed differently by gcc and nvcc,
+// and the GPU's 2-ulp division and square root (core/cuda/CMakeLists.txt). One evaluation
 // gathers ~25 neighbours, so a rate differs by ~25 x 6e-8 ~ 1.5e-6 relative to its largest
 // term (pressure gradient ~ g, continuity ~ rho0 |v| / h). The weakly compressible system is
 // stable, so such differences grow roughly linearly over n steps instead of exponentially
@@ -18,8 +19,8 @@
 // Neighbour-pair counts: on the initial lattice many pairs sit exactly at r = 2h (h = sqrt(2)
 // dp: the (2, 2) diagonal; h = 1.5 dp: the (3, 0) neighbour), where F = 0, and rounding puts
 // them on either side of the cut; they contribute nothing. Allowed: 1 % of the pairs.
-// The GPU sorts only when a particle nears the edge of its (wider) cell, so its summation
-// order differs from the CPU's; SortEveryStep runs keep the CPU's order exactly.
+// The GPU sorts only when a particle nears the edge of its cell; the SortEveryStep tests
+// force a sort on every step, to cover that path too.
 #include <gtest/gtest.h>
 
 #include <algorithm>
