@@ -452,6 +452,10 @@ int vtkSPHFlumeSource::RequestInformation(
     in.Key = key.str();
     in.Scene = scene;
     in.Times = outputTimes(scene);
+    for (const std::string& w : scene.warnings)
+    {
+      vtkWarningMacro("Scene " << scene.name << ": " << w);
+    }
   }
 
   for (int port = 0; port < 2; ++port)
