@@ -2,17 +2,39 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
-#include <numeric>
 
 namespace sph {
 
-GaugeIndex::GaugeIndex(const ParticleView& particles, KernelKind kernel, double h) : p_(particles), kernel_(kernel), h_(h) {
-  byX_.resize(p_.count);
-  std::iota(byX_.begin(), byX_.end(), 0u);
-  std::sort(byX_.begin(), byX_.end(), [&](unsigned a, unsigned b) { return p_.x[a * p_.stride] < p_.x[b * p_.stride]; });
-  sortedX_.resize(p_.count);
-  for (size_t k = 0; k < p_.count; ++k) sortedX_[k] = p_.x[byX_[k] * p_.stride];
+GaugeIndex::GaugeIndex(const ParticleView& particles, KernelKind kernel, double h, const std::vector<double>& onlyNearX)
+    : p_(particles), kernel_(kernel), h_(h) {
+  // The same float bounds as forColumn, so a kept set answers exactly as the full one.
+  std::vector<std::pair<float, float>> ranges;
+  for (double x : onlyNearX) ranges.emplace_back(float(x - 2.0 * h_), float(x + 2.0 * h_));
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<std::pair<float, float>> merged;  // disjoint, sorted
+  for (const auto& r : ranges) {
+    if (!merged.empty() && r.first <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, r.second);
+    } else {
+      merged.push_back(r);
+    }
+  }
+  auto wanted = [&](float x) {
+    if (merged.empty()) return true;
+    auto it = std::upper_bound(merged.begin(), merged.end(), std::make_pair(x, INFINITY));
+    return it != merged.begin() && x <= std::prev(it)->second;
+  };
+  for (size_t i = 0; i < p_.count; ++i)
+    if (wanted(p_.x[i * p_.stride])) byX_.push_back(unsigned(i));
+  // Ties broken by index: the order, and so every sum, is the same whichever set was kept.
+  std::sort(byX_.begin(), byX_.end(), [&](unsigned a, unsigned b) {
+    const float xa = p_.x[a * p_.stride], xb = p_.x[b * p_.stride];
+    return xa < xb || (xa == xb && a < b);
+  });
+  sortedX_.resize(byX_.size());
+  for (size_t k = 0; k < byX_.size(); ++k) sortedX_[k] = p_.x[byX_[k] * p_.stride];
 }
 
 double GaugeIndex::kernelW(double r) const {
@@ -37,7 +59,7 @@ double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
     near.push_back({p_.z[j * p_.stride], float(p_.x[j * p_.stride] - x), p_.mass / p_.density[j]});
   });
   if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.z < b.z; });
+  std::stable_sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.z < b.z; });
 
   const double step = h_ / 8.0, reach = 2.0 * h_;
   size_t lo = 0;

@@ -220,7 +220,10 @@ void Simulation::sample() {
   std::vector<uint8_t> fluid(ps.size());
   for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
   const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1, float(constants_.mass)};
-  const GaugeIndex index(view, scene_.physics.kernel, constants_.h);
+  std::vector<double> columns;
+  for (const Gauge& g : scene_.gauges) columns.push_back(g.x);
+  for (const Probe& pr : scene_.probes) columns.push_back(pr.point[0]);
+  const GaugeIndex index(view, scene_.physics.kernel, constants_.h, columns);
   const double zMin = config_.grid.origin[1], zMax = scene_.domainMax[1];
   for (const Gauge& g : scene_.gauges) row.push_back(index.waterLevel(g.x, zMin, zMax));
   for (const Probe& pr : scene_.probes) row.push_back(index.probePressure(pr.point[0], pr.point[1]));

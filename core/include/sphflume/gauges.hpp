@@ -33,10 +33,11 @@ struct ParticleView {
 // sum P_j V_j W / sum V_j W. NaN when no fluid particle is within 2h.
 //
 // The index sorts the particles by x once, so many gauges and probes on one frame cost
-// O(N log N) plus their own neighbourhoods.
+// O(N log N) plus their own neighbourhoods. Given the x of every gauge and probe to be asked,
+// it keeps only the particles within 2h of one of them (an O(N) pass), with the same results.
 class GaugeIndex {
  public:
-  GaugeIndex(const ParticleView& particles, KernelKind kernel, double h);
+  GaugeIndex(const ParticleView& particles, KernelKind kernel, double h, const std::vector<double>& onlyNearX = {});
   double waterLevel(double x, double zMin, double zMax) const;
   double probePressure(double x, double z) const;
 
