@@ -183,14 +183,14 @@ def frame(view, src, aspect=None):
     view.CameraParallelScale = 0.55 * max(b[5] - b[4], (b[1] - b[0]) * hgt / max(w, 1))
 
 
-def plots(out, gauges_cols, profiles, snapshots, times):
+def plots(out, gauges_cols, profiles, snapshots, times, gauge_names):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     written = []
-    names = [n for n in gauges_cols if n != "time" and not n.startswith("p_")]
-    probe_like = [n for n in gauges_cols if n != "time" and n not in names]
+    names = [n for n in gauges_cols if n in gauge_names]
+    probe_like = [n for n in gauges_cols if n != "time" and n not in gauge_names]
     if names:
         fig, ax = plt.subplots(figsize=(10, 4.5))
         for n in names[:8]:
@@ -204,13 +204,16 @@ def plots(out, gauges_cols, profiles, snapshots, times):
         fig.savefig(os.path.join(out, "hydrographs.png"), dpi=120)
         plt.close(fig)
         written.append("hydrographs.png")
-    if probe_like and not names:
+    if probe_like:
         fig, ax = plt.subplots(figsize=(10, 4.5))
         for n in probe_like[:8]:
             ax.plot(gauges_cols["time"], gauges_cols[n], label=n, lw=1)
         ax.set_xlabel("t (s)")
         ax.set_ylabel("pressure (Pa)")
-        ax.legend(fontsize=8)
+        ax.set_title("Probe pressures (SPH Flume probes%s)" % (", the first 8" if len(probe_like) > 8 else ""))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, ncol=4)
+        fig.tight_layout()
         fig.savefig(os.path.join(out, "probes.png"), dpi=120)
         plt.close(fig)
         written.append("probes.png")
@@ -270,7 +273,7 @@ def run(a):
     profile_index = max(snap_index)
     started = time.time()
     particles_pvd, surface_pvd, pressure_rows, force_rows, snapshots, profiles = [], [], [], [], [], None
-    frames, last = 0, 0.0
+    frames, last, gauge_names = 0, 0.0, set()
     status = "ok"
     stats_ok = True
     for k, t in enumerate(times):
@@ -278,6 +281,8 @@ def run(a):
         src.UpdatePipeline(t)
         d = src.GetClientSideObject().GetOutputDataObject(0)
         if k == 0:
+            names = d.GetFieldData().GetAbstractArray("GaugeNames")
+            gauge_names = {names.GetValue(i) for i in range(names.GetNumberOfValues())} if names else set()
             # Keep every frame when memory allows, so that the statistics pass below walks
             # kept frames instead of running the scene again.
             need_mb = 1.2 * len(times) * d.GetActualMemorySize() / 1024.0
@@ -352,7 +357,7 @@ def run(a):
         if stats.get("gauge"):
             write_csv(os.path.join(out, "wave_statistics.csv"), stats)
             files.append("wave_statistics.csv")
-    files += plots(out, samples, profiles, snapshots, times)
+    files += plots(out, samples, profiles, snapshots, times, gauge_names)
 
     if a.render:
         view = show(src, surface, plates, last)
