@@ -59,6 +59,8 @@ def parse(argv):
     p.add_argument("--window", type=float, nargs=2, default=[0.0, 0.0], metavar=("T0", "T1"),
                    help="time window of the wave statistics (default: all)")
     p.add_argument("--snapshots", type=float, nargs="*", default=None, help="times of the velocity snapshots")
+    p.add_argument("--snapshot-x", type=float, nargs=2, default=None, metavar=("XMIN", "XMAX"),
+                   help="x range of the velocity snapshots (default: all, or 6 m around the plate rows)")
     p.add_argument("--render", action="store_true", help="also save a ParaView screenshot (needs X: xvfb-run)")
     p.add_argument("--plugin", default="")
     p.add_argument("--memory-mb", type=float, default=2048.0,
@@ -324,7 +326,11 @@ def run(a):
         if k in snap_index:
             vel = d.GetPointData().GetArray("Velocity")
             typ = d.GetPointData().GetArray("Type")
-            fluid = [i for i in range(d.GetNumberOfPoints()) if typ.GetValue(i) == 0]
+            lo, hi = a.snapshot_x if a.snapshot_x else (-1e300, 1e300)
+            if not a.snapshot_x and plates and prof["x"]:
+                # Near the structure, as the seed paper's figures: 6 m either side of its rows.
+                lo, hi = min(prof["x"]) - 6.0, max(prof["x"]) + 6.0
+            fluid = [i for i in range(d.GetNumberOfPoints()) if typ.GetValue(i) == 0 and lo <= d.GetPoint(i)[0] <= hi]
             dp = d.GetFieldData().GetArray("ParticleSpacing").GetValue(0)
             snapshots.append((t, [d.GetPoint(i)[0] for i in fluid], [d.GetPoint(i)[2] for i in fluid],
                               [sum(c * c for c in vel.GetTuple3(i)) ** 0.5 for i in fluid], dp))
