@@ -13,7 +13,12 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -84,6 +89,32 @@ struct Builder {
   int type_value(size_t i) const { return type[i] == 0 ? 7 : 1; }
 };
 
+// A time-dependent source of a lattice whose top follows 0.3 + A sin(2 pi t / T) (the top
+// rows' particles added or removed): the hydrograph an over-all-time-steps gauge must see.
+class WaveLattice : public vtkPolyDataAlgorithm {
+ public:
+  static WaveLattice* New();
+  vtkTypeMacro(WaveLattice, vtkPolyDataAlgorithm);
+  static constexpr double kA = 0.06, kT = 1.0;
+  std::vector<double> times;
+  static double top(double t) { return 0.3 + kA * std::sin(2 * M_PI * t / kT); }
+
+ protected:
+  WaveLattice() {
+    this->SetNumberOfInputPorts(0);
+    for (int k = 0; k <= 40; ++k) times.push_back(0.05 * k);
+  }
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override {
+    vtkInformation* info = out->GetInformationObject(0);
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), int(times.size()));
+    double range[2] = {times.front(), times.back()};
+    info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+    return 1;
+  }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override;
+};
+vtkStandardNewMacro(WaveLattice);
+
 template <class F>
 void useNames(F* f) {
   f->SetDensityArrayName("Rho");
@@ -91,7 +122,53 @@ void useNames(F* f) {
   f->SetFluidType(7);
 }
 
+int WaveLattice::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) {
+  vtkInformation* info = out->GetInformationObject(0);
+  const double t = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) : 0.0;
+  Builder b;
+  b.water(0.0, 1.0, 0.3 + kA);  // the tallest lattice, cut at the level below
+  Builder cut;
+  for (size_t i = 0; i < b.x.size(); ++i)
+    if (b.z[i] < top(t)) cut.add(b.x[i], b.z[i], 0, 0.0);
+  cut.solid(0.0, 1.0, -3 * kDp, 0.0);
+  vtkPolyData* pd = vtkPolyData::GetData(out, 0);
+  pd->ShallowCopy(cut.polydata());
+  pd->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), t);
+  return 1;
+}
+
 }  // namespace
+
+TEST(WaveGauge, OverAllTimeStepsGivesTheHydrographAndWaveHeights) {
+  vtkNew<WaveLattice> waves;
+  vtkNew<vtkSPHWaveGauge> gauge;
+  useNames(gauge.Get());
+  gauge->SetInputConnection(waves->GetOutputPort());
+  gauge->AddGaugePosition(0.5);
+  gauge->SetLevelZMin(-0.2);
+  gauge->SetLevelZMax(0.6);
+  gauge->ComputeOverAllTimeStepsOn();
+  gauge->SetWindowStart(0.0);
+  gauge->SetWindowEnd(2.0);
+  gauge->Update();
+  vtkTable* h = gauge->GetOutput(0);
+  ASSERT_EQ(h->GetNumberOfRows(), 41);
+  for (vtkIdType r = 0; r < h->GetNumberOfRows(); ++r) {
+    const double t = h->GetValue(r, 0).ToDouble();
+    EXPECT_NEAR(t, 0.05 * r, 1e-12);
+    // The lattice top is quantised to dp: the level is within dp of the prescribed one.
+    EXPECT_NEAR(h->GetValue(r, 1).ToDouble(), WaveLattice::top(t), kDp) << "t " << t;
+  }
+  vtkTable* stats = gauge->GetOutput(1);
+  ASSERT_EQ(stats->GetNumberOfRows(), 1);
+  EXPECT_GE(stats->GetValueByName(0, "waves").ToInt(), 1);  // two periods: one or two whole up-crossing waves
+  EXPECT_NEAR(stats->GetValueByName(0, "mean_height").ToDouble(), 2 * WaveLattice::kA, 2 * kDp);
+  EXPECT_NEAR(stats->GetValueByName(0, "mean_level").ToDouble(), 0.3, kDp);
+  // The walk leaves the output time-independent and can run again.
+  gauge->Modified();
+  gauge->Update();
+  EXPECT_EQ(gauge->GetOutput(0)->GetNumberOfRows(), 41);
+}
 
 TEST(WaveGauge, LevelOfALatticeIsItsTopAndEqualsTheCore) {
   Builder b;
