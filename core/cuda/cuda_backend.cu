@@ -30,9 +30,7 @@ std::string versionText(int v) { return std::to_string(v / 1000) + "." + std::to
 
 int blocksFor(int n, int block = kBlock) { return (n + block - 1) / block; }
 
-// Extra cell width, as a fraction of 2h, bought to sort only every few steps
-// (SPHFLUME_CUDA_SORT_MARGIN overrides it; SPHFLUME_CUDA_SORT_EVERY_STEP=1 sorts every step).
-constexpr float kSortMargin = 0.05f;
+
 
 class CudaBackend final : public Backend<2> {
  public:
@@ -53,27 +51,16 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaEventCreateWithFlags(&done_, cudaEventDisableTiming));
     const char* env = std::getenv("SPHFLUME_CUDA_PHASES");
     timing_ = env && std::string(env) == "1";
-    // The backend's own grid: cells wider than the configuration's 2h (1 + skin) by a margin,
-    // so that one sort serves several steps. A particle may stray from the cell it was binned
-    // into by e = cell - 2h before a neighbour could be missed; the corrector flags any
-    // particle beyond e - 1.5 h skin (what the next half step may add, dt |v| <= 2h skin being
-    // the host's limit), and the next beginStep() sorts again.
+    // The backend's own grid (device_grid.hpp): cells larger than the configuration's by a
+    // margin, so that one sort serves several steps; the corrector flags any particle that
+    // strays too far from the cell it was binned into, and the next beginStep() sorts again.
     const char* everyStep = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
     sortEveryStep_ = everyStep && std::string(everyStep) == "1";
     const char* marginText = std::getenv("SPHFLUME_CUDA_SORT_MARGIN");
     const float margin = marginText ? float(std::atof(marginText)) : kSortMargin;
-    const float h = cfg_.physics.h;
-    const float oldCell = 1.f / cfg_.grid.invCell;
-    cellSize_ = 2.f * h * (1.f + kNeighbourSkin + margin);
-    grid_.ox = cfg_.grid.origin[0];
-    grid_.oz = cfg_.grid.origin[1];
-    grid_.cellZ = cellSize_;
-    grid_.cellX = cellSize_ / float(kSplitX);
-    grid_.invCellX = 1.f / grid_.cellX;
-    grid_.invCellZ = 1.f / grid_.cellZ;
-    grid_.nx = int(std::ceil(cfg_.grid.dims[0] * oldCell / grid_.cellX)) + 1;
-    grid_.nz = int(std::ceil(cfg_.grid.dims[1] * oldCell / grid_.cellZ)) + 1;
-    keepMargin_ = cellSize_ - 2.f * h - 1.5f * h * kNeighbourSkin;
+    const GridChoice gc = makeDeviceGrid(cfg_.grid, cfg_.physics.h, margin);
+    grid_ = gc.grid;
+    keepMargin_ = gc.keepMargin;
     if (!(keepMargin_ > 0.f)) sortEveryStep_ = true;
     numCells_ = grid_.numCells();
     keyBits_ = 1;
@@ -380,7 +367,7 @@ class CudaBackend final : public Backend<2> {
 
   BackendConfig<2> cfg_;
   DeviceGrid grid_;  // the backend's grid (wider cells than cfg_.grid, see the constructor)
-  float cellSize_ = 0.f, keepMargin_ = 0.f;
+  float keepMargin_ = 0.f;
   bool sortEveryStep_ = false, needSort_ = true;
   long sorts_ = 0, sortsAtReset_ = 0;
   const unsigned* binCell_ = nullptr;  // cell of each particle at the last sort (sorted order)

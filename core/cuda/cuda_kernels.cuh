@@ -10,6 +10,7 @@
 #include <cuda_runtime.h>
 
 #include "sphflume/backend.hpp"
+#include "device_grid.hpp"
 #include "sphflume/cell_list.hpp"
 
 namespace sph::cuda {
@@ -42,34 +43,6 @@ struct DeviceMaxima {
 };
 
 constexpr unsigned kTypeMask = 3u;
-
-#ifndef SPHFLUME_SPLIT_X
-#define SPHFLUME_SPLIT_X 3
-#endif
-constexpr int kSplitX = SPHFLUME_SPLIT_X;
-
-// The backend's cell grid: cells L wide in z and L / kSplitX in x (L >= 2h + margin), numbered
-// x fastest like CellGrid. The stencil is 2 kSplitX + 1 cells in x by 3 in z, so it still
-// reaches L around a particle in each direction, but covers (2 kSplitX + 1) / (3 kSplitX) of
-// the 3x3 stencil's area: 7/9 with kSplitX = 3, i.e. 22 % fewer candidates per particle.
-// Each stencil row is still one contiguous range of the sorted particles.
-struct DeviceGrid {
-  float ox, oz, cellX, cellZ, invCellX, invCellZ;
-  int nx, nz;
-  SPH_HD int numCells() const { return nx * nz; }
-  // Clamped to the grid, as CellGrid::coords.
-  SPH_HD void coords(float x, float z, int& cx, int& cz) const {
-    cx = int((x - ox) * invCellX);
-    cx = cx < 0 ? 0 : (cx >= nx ? nx - 1 : cx);
-    cz = int((z - oz) * invCellZ);
-    cz = cz < 0 ? 0 : (cz >= nz ? nz - 1 : cz);
-  }
-  SPH_HD unsigned cellOf(float x, float z) const {
-    int cx, cz;
-    coords(x, z, cx, cz);
-    return static_cast<unsigned>(cz * nx + cx);
-  }
-};
 
 SPH_HD Vec<2> toVec(float2 a) { return Vec<2>{{a.x, a.y}}; }
 SPH_HD float2 toF2(const Vec<2>& a) { return make_float2(a[0], a[1]); }
@@ -307,10 +280,9 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       ++row;
     };
     // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range.
-    int cx, cz;
+    int cx, cz, xLo, xHi;
     a.grid.coords(ri[0], ri[1], cx, cz);
-    const int xLo = cx - kSplitX < 0 ? 0 : cx - kSplitX;
-    const int xHi = cx + kSplitX >= a.grid.nx ? a.grid.nx - 1 : cx + kSplitX;
+    a.grid.stencilX(cx, xLo, xHi);
     for (int zz = cz - 1; zz <= cz + 1; ++zz) {
       if (zz < 0 || zz >= a.grid.nz) continue;
       visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
@@ -352,13 +324,7 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
         atomicMax(&a.maxima->densityFault, ~key);
       }
       // Still within its binned cell widened by keepMargin? Otherwise sort before next step.
-      const unsigned cell = a.binCell[i];
-      const int bx = static_cast<int>(cell % static_cast<unsigned>(a.grid.nx));
-      const int bz = static_cast<int>(cell / static_cast<unsigned>(a.grid.nx));
-      const float x0 = a.grid.ox + bx * a.grid.cellX, z0 = a.grid.oz + bz * a.grid.cellZ;
-      const bool keep = r[0] >= x0 - a.keepMargin && r[0] <= x0 + a.grid.cellX + a.keepMargin && r[1] >= z0 - a.keepMargin &&
-                        r[1] <= z0 + a.grid.cellZ + a.keepMargin;
-      if (!keep) a.maxima->needSort = 1u;  // benign race: every writer stores 1
+      if (!a.grid.keeps(a.binCell[i], r[0], r[1], a.keepMargin)) a.maxima->needSort = 1u;  // benign race: every writer stores 1
     }
   }
   commitBlock<kEvalBlock>(fmaxf(maxAcc2, 0.f), fmaxf(maxVisc, 0.f), fmaxf(maxSpeed2, 0.f), count, a.maxima, !Second,
