@@ -234,7 +234,9 @@ int vtkSPHWaveGauge::RequestData(
       zMax = p.Bounds[5] + 2.0 * p.H;
     }
   }
-  const sph::GaugeIndex index(p.View(), p.Kernel, p.H);
+  std::vector<double> columns(in.X);
+  columns.insert(columns.end(), in.ProbeX.begin(), in.ProbeX.end());
+  const sph::GaugeIndex index(p.View(), p.Kernel, p.H, columns);
   std::vector<double> row{ walking ? sphvtk::DataTime(input, in.InputTimes[in.Current]) : p.Time };
   for (double x : in.X)
   {
