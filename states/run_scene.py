@@ -9,7 +9,10 @@
 #   particles.pvd (+ particles/*.vtp)   the particles at every output time (Velocity, Pressure, ...)
 #   free_surface.pvd (+ free_surface/*.vtp)  the free-surface line at every output time
 #   gauges.csv            the run's gauge levels and probe pressures (the CLI's gauges.csv)
-#   wave_statistics.csv   per gauge: mean level, mean and maximum crest-to-trough height in the window
+#   wave_statistics.csv   per gauge: mean level, mean and maximum crest-to-trough height in the window,
+#                         by SPH Wave Gauge over the output frames (as sampled every output
+#                         interval: for wave heights use an interval of T/20 or less, or analyse
+#                         gauges.csv, sampled every gauge interval, with `sphflume analyze`)
 #   plate_pressure.csv    time, row, plate, face, x, z, pressure along the plate faces (with --plates)
 #   plate_forces.csv      time, row, horizontal forces on the faces and net (N/m) (with --plates)
 #   hydrographs.png, pressure_profiles.png, snapshot_velocity_T.png   plots (matplotlib)
