@@ -1,7 +1,9 @@
 // sphflume: run or check a scene without ParaView.
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -18,7 +20,15 @@
 
 namespace {
 
-enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5 };
+enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5, kInterrupted = 6 };
+
+// SIGINT/SIGTERM (Ctrl-C, a batch system's time limit) end the run at the next progress
+// report, about a second later, with everything computed so far written out.
+std::atomic<bool> gStopRequested{false};
+extern "C" void requestStop(int) { gStopRequested = true; }
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 const char* kUsageText =
     "usage:\n"
@@ -27,7 +37,8 @@ const char* kUsageText =
     "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3 --scene SCENE.json]\n"
     "           wave statistics of each column and, with three gauges, Mansard-Funke reflection, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
-    "            4 run stopped as unstable (results so far are written), 5 output not writable\n";
+    "            4 run stopped as unstable (results so far are written), 5 output not writable,\n"
+    "            6 interrupted by SIGINT/SIGTERM (results so far are written)\n";
 
 struct Args {
   std::string command, scene, out;
@@ -165,7 +176,10 @@ int run(const Args& a, const sph::Scene& sc) {
   std::cerr << "sphflume: " << sim->particleCount() << " particles (" << sim->fluidCount() << " fluid), "
             << sim->backendReason() << ", device " << sim->backend().device() << "\n";
   const bool tty = isatty(STDERR_FILENO);
+  std::signal(SIGINT, requestStop);
+  std::signal(SIGTERM, requestStop);
   auto report = [&](const sph::Progress& p) {
+    if (gStopRequested) throw Interrupted("interrupted by a signal at t = " + std::to_string(p.simTime) + " s");
     const double eta = p.simTime > 0 ? p.wallSeconds * (p.endTime - p.simTime) / p.simTime : 0.0;
     std::fprintf(stderr, "%st = %.4f / %.4f s, %ld steps, %.1f s elapsed, ETA %.0f s%s", tty ? "\r" : "", p.simTime, p.endTime,
                  p.steps, p.wallSeconds, eta, tty ? "   " : "\n");
@@ -190,6 +204,10 @@ int run(const Args& a, const sph::Scene& sc) {
     status = "unstable";
     error = e.what();
     code = kUnstable;
+  } catch (const Interrupted& e) {
+    status = "interrupted";
+    error = e.what();
+    code = kInterrupted;
   } catch (const std::runtime_error& e) {  // a frame could not be written
     status = "output failed";
     error = e.what();

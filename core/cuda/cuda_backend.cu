@@ -233,6 +233,12 @@ class CudaBackend final : public Backend<2> {
     }
   }
 
+  void damp(float xStart, float xEnd, float strength, float dt) override {
+    if (n_ == 0) return;
+    dampKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, xStart, 1.f / (xEnd - xStart), strength, dt, s_.pos, s_.vrp);
+    SPH_CUDA_CHECK_LAUNCH("dampKernel");
+  }
+
   double lastInteractions() const override {
     if (lastEval_ == 2 && !countFresh_) {
       SPH_CUDA_CHECK(cudaEventSynchronize(done_));

@@ -358,6 +358,19 @@ __global__ void __launch_bounds__(kBlock) predictKernel(int n, float dt, float r
   vrpStar[i] = make_float4(vStar[0], vStar[1], signedRho(rhoStar, fluid), pressureTerm(rhoStar, rho0, B));
 }
 
+// 6. Damping zone (scenes with one only): fluid velocities times dampingFactor (physics.hpp).
+__global__ void __launch_bounds__(kBlock) dampKernel(int n, float xStart, float invLength, float strength, float dt,
+                                                     const float2* __restrict__ pos, float4* __restrict__ vrp) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  float4 s = vrp[i];
+  if (!isFluid(s.z)) return;
+  const float f = dampingFactor(pos[i].x, xStart, invLength, strength, dt);
+  s.x *= f;
+  s.y *= f;
+  vrp[i] = s;
+}
+
 __global__ void probeKernel(int* out) { *out = 42; }
 
 }  // namespace sph::cuda

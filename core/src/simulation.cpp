@@ -26,8 +26,11 @@ BackendConfig<2> makeConfig(const Scene& sc, const RunConstants& k, const Partic
   p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
   c.kernel = sc.physics.kernel;
   c.deltaSph = sc.physics.deltaSph;
-  c.domainMin = {float(sc.domainMin[0]), float(sc.domainMin[1])};
-  c.domainMax = {float(sc.domainMax[0]), float(sc.domainMax[1])};
+  // Fluid may come as close to a wall as its first layer of boundary particles, dp/2 outside
+  // the domain; beyond that it has gone through the wall.
+  const double margin = 0.5 * sc.dp;
+  c.domainMin = {float(sc.domainMin[0] - margin), float(sc.domainMin[1] - margin)};
+  c.domainMax = {float(sc.domainMax[0] + margin), float(sc.domainMax[1] + margin)};
   c.rhoMin = float(0.5 * sc.physics.rho0);
   c.rhoMax = float(1.5 * sc.physics.rho0);
 
@@ -169,7 +172,7 @@ void Simulation::advanceTo(double target, const std::function<void(const Progres
         progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
       }
     }
-  } catch (const RunError&) {
+  } catch (...) {
     addWall();  // the time spent until the stop still counts
     throw;
   }
@@ -203,7 +206,7 @@ double Simulation::fluidMass() {
   for (size_t i = 0; i < ps.size(); ++i) {
     if (ps.type[i] != kParticleFluid) continue;
     const Vec<2>& r = ps.pos[i];
-    inside += r[0] >= scene_.domainMin[0] && r[0] <= scene_.domainMax[0] && r[1] >= scene_.domainMin[1] && r[1] <= scene_.domainMax[1];
+    inside += r[0] >= config_.domainMin[0] && r[0] <= config_.domainMax[0] && r[1] >= config_.domainMin[1] && r[1] <= config_.domainMax[1];
   }
   return double(inside) * constants_.mass;
 }

@@ -35,5 +35,10 @@ for key in backend device particles fluid_particles steps sim_time wall_s partic
   grep -q "\"$key\"" "$tmp/r/summary.json" || { echo "FAIL: summary lacks $key"; fail=1; }
 done
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
+# SIGTERM (a batch system's time limit) ends the run with what it computed written out.
+"$sphflume" run "$scenes/dam_break.json" --out "$tmp/s" >"$tmp/sig" 2>&1 &
+pid=$!; sleep 3; kill -TERM $pid; wait $pid; code=$?
+[ "$code" = 6 ] && grep -q '"status": "interrupted"' "$tmp/s/summary.json" && [ "$(wc -l <"$tmp/s/gauges.csv")" -gt 1 ] \
+  && echo "ok: exit 6 and results after SIGTERM" || { echo "FAIL: SIGTERM gave exit $code"; cat "$tmp/sig"; fail=1; }
 expect 5 "cannot create output folder" -- "$sphflume" run "$scenes/dam_break.json" --set run.end_time=0.01 --out /proc/nope
 exit $fail
