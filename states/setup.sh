@@ -5,6 +5,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 packages=(cmake g++ ninja-build libeigen3-dev libopenmpi-dev nlohmann-json3-dev libgtest-dev
+          libdouble-conversion-dev liblzma-dev libexpat1-dev zlib1g-dev
           paraview paraview-dev python3-paraview python3-matplotlib xvfb)
 missing=()
 for p in "${packages[@]}"; do
