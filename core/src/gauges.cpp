@@ -1,5 +1,7 @@
 #include "sphflume/gauges.hpp"
 
+#include "sphflume/physics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -93,6 +95,23 @@ double GaugeIndex::probePressure(double x, double z) const {
     den += v * w;
   });
   return den > 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN();
+}
+
+double surgeFront(const ParticleSet<2>& ps, double h, int minNeighbours) {
+  std::vector<size_t> fluid;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) fluid.push_back(i);
+  std::sort(fluid.begin(), fluid.end(), [&](size_t a, size_t b) { return ps.pos[a][0] > ps.pos[b][0]; });
+  const float r2 = float(4 * h * h);
+  for (size_t a : fluid) {
+    int near = 0;
+    for (size_t b : fluid) {
+      const Vec<2> d = ps.pos[a] - ps.pos[b];
+      near += (a != b && dot(d, d) < r2);
+      if (near >= minNeighbours) return ps.pos[a][0];
+    }
+  }
+  return std::numeric_limits<double>::quiet_NaN();
 }
 
 }  // namespace sph

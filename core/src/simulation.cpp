@@ -9,9 +9,7 @@
 
 namespace sph {
 
-namespace {
-
-BackendConfig<2> makeConfig(const Scene& sc, const RunConstants& k, const ParticleSet<2>& ps) {
+BackendConfig<2> backendConfig(const Scene& sc, const RunConstants& k, const ParticleSet<2>& ps) {
   BackendConfig<2> c{};
   PhysicsParams<2>& p = c.physics;
   p.rho0 = float(sc.physics.rho0);
@@ -46,6 +44,8 @@ BackendConfig<2> makeConfig(const Scene& sc, const RunConstants& k, const Partic
   }
   return c;
 }
+
+namespace {
 
 std::string where(const Vec<2>& r) {
   std::ostringstream s;
@@ -83,7 +83,7 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   particles_ = std::move(g.particles);
   constants_ = g.constants;
   fluidCount_ = particles_.countOfType(kParticleFluid);
-  config_ = makeConfig(scene_, constants_, particles_);
+  config_ = backendConfig(scene_, constants_, particles_);
   backend_ = makeBackend(choice, config_, backendReason_);
   backend_->upload(particles_);
   samples_.columns.push_back("time");

@@ -31,6 +31,7 @@
 #include <limits>
 
 #include "sphflume/cuda_backend.hpp"
+#include "sphflume/gauges.hpp"
 #include "sphflume/simulation.hpp"
 
 namespace {
@@ -47,37 +48,6 @@ Scene loadScene(const char* name, const std::vector<Override>& more = {}) {
   return readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", more);
 }
 
-// The backend configuration exactly as Simulation builds it (core/src/simulation.cpp).
-BackendConfig<2> configFor(const Scene& sc, const RunConstants& k, const ParticleSet<2>& ps) {
-  BackendConfig<2> c{};
-  PhysicsParams<2>& p = c.physics;
-  p.rho0 = float(sc.physics.rho0);
-  p.B = float(k.B);
-  p.c0 = float(k.c0);
-  p.h = float(k.h);
-  p.eta2 = float(0.01 * k.h * k.h);
-  p.mass = float(k.mass);
-  p.alpha = float(sc.physics.alpha);
-  p.deltaHC0x2 = float(2.0 * sc.physics.deltaCoefficient * k.h * k.c0);
-  p.gravity = {0.f, float(-sc.physics.gravity)};
-  p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
-  c.kernel = sc.physics.kernel;
-  c.deltaSph = sc.physics.deltaSph;
-  c.domainMin = {float(sc.domainMin[0]), float(sc.domainMin[1])};
-  c.domainMax = {float(sc.domainMax[0]), float(sc.domainMax[1])};
-  c.rhoMin = float(0.5 * sc.physics.rho0);
-  c.rhoMax = float(1.5 * sc.physics.rho0);
-  double lo[2] = {sc.domainMin[0], sc.domainMin[1]}, hi[2] = {sc.domainMax[0], sc.domainMax[1]};
-  for (size_t i = 0; i < ps.size(); ++i)
-    for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], double(ps.pos[i][d])), hi[d] = std::max(hi[d], double(ps.pos[i][d]));
-  const double cell = 2.0 * k.h * (1.0 + kNeighbourSkin);
-  c.grid.invCell = float(1.0 / cell);
-  for (int d = 0; d < 2; ++d) {
-    c.grid.origin[d] = float(lo[d] - cell);
-    c.grid.dims[d] = int(std::ceil((hi[d] - lo[d]) / cell)) + 3;
-  }
-  return c;
-}
 
 struct Diff {
   double pos = 0, vel = 0, rho = 0;
@@ -102,7 +72,7 @@ double relDiff(double a, double b) { return std::fabs(a - b) / std::max({std::fa
 // sideways with x(t) = A sin(w t). Checks every step's maxima and pair count, and the state.
 void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEveryStep = false) {
   GeneratedScene g = generateParticles(sc);
-  const BackendConfig<2> cfg = configFor(sc, g.constants, g.particles);
+  const BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
   auto cpu = makeCpuBackend<2>(cfg, 0);
   if (sortEveryStep) setenv("SPHFLUME_CUDA_SORT_EVERY_STEP", "1", 1);
   auto gpu = makeCudaBackend(cfg);
@@ -173,7 +143,7 @@ TEST(GpuAvailability, UnusableGpuIsAClearErrorAndAutoFallsBack) {
   std::printf("cudaUsable: %s (%s)\n", usable ? "yes" : "no", why.c_str());
   const Scene sc = loadScene("still_tank");
   GeneratedScene g = generateParticles(sc);
-  const BackendConfig<2> cfg = configFor(sc, g.constants, g.particles);
+  const BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
   std::string reason;
   auto b = makeBackend(BackendChoice{"auto", 1}, cfg, reason);
   if (usable) {
@@ -227,7 +197,7 @@ TEST(GpuParity, FaultsNameTheSameParticleAsTheCpu) {
   SKIP_WITHOUT_GPU();
   const Scene sc = loadScene("still_tank");
   const GeneratedScene g0 = generateParticles(sc);
-  const BackendConfig<2> cfg = configFor(sc, g0.constants, g0.particles);
+  const BackendConfig<2> cfg = backendConfig(sc, g0.constants, g0.particles);
   size_t fluidA = 0, fluidB = 0;
   for (size_t i = 0; i < g0.particles.size(); ++i)
     if (g0.particles.type[i] == kParticleFluid) fluidA = fluidA ? fluidA : i, fluidB = i;
@@ -260,22 +230,6 @@ TEST(GpuParity, FaultsNameTheSameParticleAsTheCpu) {
 }
 
 // Whole runs through Simulation (variable dt from each backend's own maxima).
-double frontPosition(const ParticleSet<2>& ps, double h) {
-  std::vector<size_t> fluid;
-  for (size_t i = 0; i < ps.size(); ++i)
-    if (ps.type[i] == kParticleFluid) fluid.push_back(i);
-  std::sort(fluid.begin(), fluid.end(), [&](size_t a, size_t b) { return ps.pos[a][0] > ps.pos[b][0]; });
-  const float r2 = float(4 * h * h);
-  for (size_t a : fluid) {
-    int near = 0;
-    for (size_t b : fluid) {
-      const Vec<2> d = ps.pos[a] - ps.pos[b];
-      near += (a != b && dot(d, d) < r2);
-      if (near >= 3) return ps.pos[a][0];
-    }
-  }
-  return 0.0;
-}
 
 TEST(GpuSimulation, StillTankStaysHydrostaticLikeTheCpu) {
   SKIP_WITHOUT_GPU();
@@ -323,8 +277,8 @@ TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
     const double t = (T[k] - shift) * std::sqrt(a / (2 * g));
     cpu.advanceTo(t);
     gpu.advanceTo(t);
-    const double zc = frontPosition(cpu.particles(), cpu.constants().h) / a;
-    const double zg = frontPosition(gpu.particles(), gpu.constants().h) / a;
+    const double zc = surgeFront(cpu.particles(), cpu.constants().h) / a;
+    const double zg = surgeFront(gpu.particles(), gpu.constants().h) / a;
     sumRel += std::fabs(zg - Z[k]) / Z[k];
     worstVsCpu = std::max(worstVsCpu, std::fabs(zg - zc));
     std::printf("T %.2f  Z_exp %.2f  Z_cpu %.3f  Z_gpu %.3f\n", T[k], Z[k], zc, zg);

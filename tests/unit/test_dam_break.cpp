@@ -3,30 +3,13 @@
 
 #include <cmath>
 
+#include "sphflume/gauges.hpp"
 #include "sphflume/simulation.hpp"
 
 namespace {
 
 using namespace sph;
 
-// Front: the largest x of a fluid particle with at least 3 fluid neighbours within 2h, so
-// lone droplets thrown ahead of the surge do not count.
-double frontPosition(const ParticleSet<2>& ps, double h) {
-  std::vector<size_t> fluid;
-  for (size_t i = 0; i < ps.size(); ++i)
-    if (ps.type[i] == kParticleFluid) fluid.push_back(i);
-  std::sort(fluid.begin(), fluid.end(), [&](size_t a, size_t b) { return ps.pos[a][0] > ps.pos[b][0]; });
-  const float r2 = float(4 * h * h);
-  for (size_t a : fluid) {
-    int near = 0;
-    for (size_t b : fluid) {
-      const Vec<2> d = ps.pos[a] - ps.pos[b];
-      near += (a != b && dot(d, d) < r2);
-      if (near >= 3) return ps.pos[a][0];
-    }
-  }
-  return 0.0;
-}
 
 TEST(DamBreak, FrontFollowsMartinAndMoyce) {
   const Scene sc = readScene(SPHFLUME_SCENES "/dam_break.json");
@@ -42,7 +25,7 @@ TEST(DamBreak, FrontFollowsMartinAndMoyce) {
   double sumRel = 0.0;
   for (size_t k = 0; k < std::size(T); ++k) {
     sim.advanceTo((T[k] - shift) * std::sqrt(a / (2 * g)));
-    const double z = frontPosition(sim.particles(), sim.constants().h) / a;
+    const double z = surgeFront(sim.particles(), sim.constants().h) / a;
     sumRel += std::fabs(z - Z[k]) / Z[k];
     std::printf("T %.2f  Z_exp %.2f  Z_sph %.3f\n", T[k], Z[k], z);
   }

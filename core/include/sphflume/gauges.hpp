@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "kernels.hpp"
+#include "particles.hpp"
 
 namespace sph {
 
@@ -52,5 +53,9 @@ class GaugeIndex {
   std::vector<unsigned> byX_;
   std::vector<float> sortedX_;
 };
+
+// Front of a surge (dam break): the largest x of a fluid particle with at least
+// minNeighbours fluid particles within 2h, so lone droplets thrown ahead do not count.
+double surgeFront(const ParticleSet<2>& particles, double h, int minNeighbours = 3);
 
 }  // namespace sph

@@ -79,6 +79,10 @@ class Simulation {
   SampleTable samples_;
 };
 
+// The backend configuration of a scene: physics constants, kernel, grid over the domain and
+// every particle, the fault limits. Every backend of a run gets exactly this.
+BackendConfig<2> backendConfig(const Scene& scene, const RunConstants& constants, const ParticleSet<2>& particles);
+
 // The backend factory: "cpu", "cuda" or "auto" (CUDA when a usable GPU is present).
 // reason says which one was picked and why.
 std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const BackendConfig<2>& config, std::string& reason);
