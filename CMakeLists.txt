@@ -45,7 +45,7 @@ elseif(SPHFLUME_PLUGIN)
   find_package(MPI QUIET COMPONENTS C)
   # With components: a bare find_package(ParaView) probes for Qt5 on Debian's paraview-dev.
   find_package(ParaView QUIET COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
-  if(ParaView_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/CMakeLists.txt)
+  if(ParaView_FOUND)
     include(GNUInstallDirs)
     # plugin/paraview.plugin describes the SPHFlume plugin; plugin/CMakeLists.txt builds it
     # with the VTK modules plugin/source (the SPH Flume source) and filters/.

@@ -22,7 +22,7 @@ if(SPHFLUME_NATIVE)
   target_compile_options(sphflume_core PRIVATE -march=native)
 endif()
 
-if(SPHFLUME_CUDA AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cuda/CMakeLists.txt)
+if(SPHFLUME_CUDA)
   add_subdirectory(cuda)
 else()
   target_sources(sphflume_core PRIVATE src/no_cuda.cpp)

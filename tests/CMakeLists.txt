@@ -24,10 +24,8 @@ add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh
 
 add_subdirectory(bench)
 
-# GPU parity tests (CUDA backend) and pvbatch tests (ParaView plugin) live in their own folders.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/CMakeLists.txt)
-  add_subdirectory(gpu)
-endif()
-if(TARGET SPHFlume AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pvbatch/CMakeLists.txt)
+# GPU parity tests (they skip without a GPU) and the pvbatch tests of the ParaView plugin.
+add_subdirectory(gpu)
+if(TARGET SPHFlume)
   add_subdirectory(pvbatch)
 endif()
