@@ -36,8 +36,12 @@ for key in backend device particles fluid_particles steps sim_time wall_s partic
 done
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
 # SIGTERM (a batch system's time limit) ends the run with what it computed written out.
-"$sphflume" run "$scenes/dam_break.json" --out "$tmp/s" >"$tmp/sig" 2>&1 &
-pid=$!; sleep 3; kill -TERM $pid; wait $pid; code=$?
+# The run is far longer than the test waits, and the signal goes only once it reports progress,
+# so a fast machine cannot finish before the signal and a slow one cannot be hit before it starts.
+"$sphflume" run "$scenes/dam_break.json" --set run.end_time=60 --out "$tmp/s" >"$tmp/sig" 2>&1 &
+pid=$!
+for _ in $(seq 120); do grep -q "elapsed" "$tmp/sig" && break; sleep 0.5; done
+kill -TERM $pid; wait $pid; code=$?
 [ "$code" = 6 ] && grep -q '"status": "interrupted"' "$tmp/s/summary.json" && [ "$(wc -l <"$tmp/s/gauges.csv")" -gt 1 ] \
   && echo "ok: exit 6 and results after SIGTERM" || { echo "FAIL: SIGTERM gave exit $code"; cat "$tmp/sig"; fail=1; }
 expect 5 "cannot create output folder" -- "$sphflume" run "$scenes/dam_break.json" --set run.end_time=0.01 --out /proc/nope
