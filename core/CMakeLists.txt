@@ -17,7 +17,7 @@ add_library(sphflume_core STATIC
 target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 set_target_properties(sphflume_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_compile_options(sphflume_core PRIVATE -Wall -Wextra)
+target_compile_options(sphflume_core PRIVATE -Wall -Wextra -fno-math-errno)
 if(SPHFLUME_NATIVE)
   target_compile_options(sphflume_core PRIVATE -march=native)
 endif()

@@ -8,11 +8,12 @@
 #
 #   /usr/bin/python3 states/flume_report.py [--dp 0.025] [--end-time 30] [--variants A B]
 #       [--backend auto|cpu|cuda] [--out out/flume] [--set key=value]...
-#   /usr/bin/python3 states/flume_report.py --quick     # the README's main job
+#   /usr/bin/python3 states/flume_report.py --quick --variants B   # the README's main job
 #
-# --quick runs only breakwater_A_quick.json (a compact 56 m flume at dp = 0.0833 m, 22 s) and
-# takes Kt = H_t / H_I with the incident height H_I separated from the reflected wave in front
-# of the structure (Mansard & Funke, gauges mf1-mf3), so no empty-flume run is needed.
+# --quick runs each variant in its compact 56 m flume (breakwater_<V>_quick.json, 22 s, at the
+# scene's dp: 0.0833 m for A, 0.125 m for B, three and four particles per gap) and takes
+# Kt = H_t / H_I with the incident height H_I separated from the reflected wave in front of the
+# structure (Mansard & Funke, gauges mf1-mf3), so no empty-flume run is needed.
 #
 # Each run's own files stay in OUT/<scene>/ (see run_scene.py). Numbers come from the core
 # (`sphflume analyze`), so they match the command line and the filters.
@@ -42,7 +43,7 @@ def parse():
     p.add_argument("--out", default=os.path.join(REPO, "out", "flume"))
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override for every scene")
     p.add_argument("--sphflume", default=SPHFLUME)
-    p.add_argument("--quick", action="store_true", help="variant A in the compact flume, one run (the main job)")
+    p.add_argument("--quick", action="store_true", help="each variant in its compact flume at the scene dp, one run each (the main job: --variants B)")
     return p.parse_args()
 
 
@@ -133,30 +134,44 @@ def plots(a, results):
             f.write("\n".join(csv_rows) + "\n")
 
 
+def quick_scene_dp(scene):
+    with open(os.path.join(SCENES, scene + ".json")) as f:
+        return float(json.load(f)["dp"])
+
+
 def quick(a):
-    a.dp, a.end_time, a.window = 0.0833, 22.0, [14.0, 22.0]
+    """Each variant in its compact flume at the scene's own dp, Kt from the incident wave in the same run."""
+    a.end_time, a.window = 22.0, [14.0, 22.0]
     os.makedirs(a.out, exist_ok=True)
-    out, wall = run_scene(a, "breakwater_A_quick", "A")
-    stats = analyze(a, out, "breakwater_A_quick")
-    c, refl = stats["columns"], stats["reflection"]
-    kt = c["transmitted"]["mean_height"] / refl["incident_height"]
-    runup = c["runup_A_row1"]["max"] - 6.0
-    lines = ["# Variant A, quick look (compact flume, dp = 0.0833 m, 22 s)", "",
-             "| incident H_I (m) | reflected H_R (m) | Kr | transmitted H_t (m) | Kt = H_t/H_I | max transmitted H (m) | paper (m) "
-             "| run-up H_P (m) | wall s |", "|---|---|---|---|---|---|---|---|---|",
-             "| %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | 0.65 | %.2f | %.0f |" % (
-                 refl["incident_height"], refl["reflected_height"], refl["coefficient"], c["transmitted"]["mean_height"], kt,
-                 c["transmitted"]["max_height"], runup, wall), "",
-             "Statistics over t = 14-22 s. H_I and H_R from gauges mf1-mf3 (x = 8, 10.3, 14.9 m) by Mansard & Funke; H_t at "
-             "x = 32 m, 10 m behind the downstream row. Run-up: highest level 2h upstream of the upstream row, above 6 m. "
-             "The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without --quick.", "",
-             "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out), ""]
-    for t in (14, 16, 18):
-        lines.append("![t = %d s](%s/snapshot_velocity_%g.png)" % (t, os.path.relpath(out, a.out), t))
+    lines = []
+    for v in a.variants:
+        scene = "breakwater_%s_quick" % v
+        a.dp = quick_scene_dp(scene)
+        out, wall = run_scene(a, scene, v)
+        stats = analyze(a, out, scene)
+        c, refl = stats["columns"], stats["reflection"]
+        kt = c["transmitted"]["mean_height"] / refl["incident_height"]
+        runup = c["runup_%s_row1" % v]["max"] - 6.0
+        lines += ["# Variant %s, quick look (compact flume, dp = %g m, 22 s)" % (v, a.dp), "",
+                  "| incident H_I (m) | reflected H_R (m) | Kr | transmitted H_t (m) | Kt = H_t/H_I | max transmitted H (m) "
+                  "| paper (m) | run-up H_P (m) | wall s |", "|---|---|---|---|---|---|---|---|---|",
+                  "| %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
+                      refl["incident_height"], refl["reflected_height"], refl["coefficient"],
+                      c["transmitted"]["mean_height"], kt, c["transmitted"]["max_height"], PAPER_MAX_TRANSMITTED[v], runup,
+                      wall), "",
+                  "Statistics over t = 14-22 s. H_I and H_R from gauges mf1-mf3 (x = 8, 10.3, 14.9 m) by Mansard & Funke; "
+                  "H_t at x = 32 m, 10 m behind the downstream row. Run-up: highest level 2h upstream of the upstream row, "
+                  "above 6 m. The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
+                  "--quick.", "",
+                  "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out),
+                  ""]
+        for t in (14, 16, 18):
+            lines.append("![t = %d s](%s/snapshot_velocity_%g.png)" % (t, os.path.relpath(out, a.out), t))
+        lines.append("")
+        print("flume_report: variant %s: Kt = %.2f (H_t %.2f m / H_I %.2f m), run-up %.2f m, %.0f s of wall time" % (
+            v, kt, c["transmitted"]["mean_height"], refl["incident_height"], runup, wall))
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
-    print("flume_report: variant A: Kt = %.2f (H_t %.2f m / H_I %.2f m), run-up %.2f m, %.0f s of wall time" % (
-        kt, c["transmitted"]["mean_height"], refl["incident_height"], runup, wall))
     print("flume_report: report in", os.path.join(a.out, "report.md"))
 
 
