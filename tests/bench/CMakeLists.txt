@@ -1,3 +1,5 @@
 add_executable(bench_cpu bench_cpu.cpp)
 target_link_libraries(bench_cpu PRIVATE sphflume_core)
 include(${CMAKE_CURRENT_SOURCE_DIR}/gpu.cmake OPTIONAL)
+add_executable(speed_vs_error speed_vs_error.cpp)
+target_link_libraries(speed_vs_error PRIVATE sphflume_core)

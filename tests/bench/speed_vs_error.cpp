@@ -1,0 +1,217 @@
+// Speed against error (issue 6), not a test: each run is one CSV row with its size, wall
+// time, particle-steps/s (VALIDATION §6: all particles, fluid and boundary, times full
+// predictor-corrector steps, over the wall seconds spent advancing) and its error:
+//   dam_break  front vs Martin & Moyce (1952), mean |dZ|/Z with the usual +0.175 T shift (§2)
+//   flume      H at gauge L1 (24.6 m, t = 18-28 s) vs the piston's target H, which Biesel's
+//              stroke generates exactly in linear theory (§3)
+// A resolution sweep per case, then the speed-for-accuracy options varied one at a time from
+// the scene's settings. A run that goes unstable is a row with error NaN.
+//   speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto]
+//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST]
+// LIST is comma-separated, coarse to fine; --skip-finest drops the last dp of each list.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sphflume/gauges.hpp"
+#include "sphflume/simulation.hpp"
+#include "sphflume/wave_analysis.hpp"
+#include "sphflume/wave_theory.hpp"
+
+namespace {
+
+using namespace sph;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// Error of a finished run; advances the simulation as far as the measurement needs.
+using Measure = std::function<double(Simulation&)>;
+
+struct Case {
+  const char* name;
+  const char* scene;
+  const char* metric;
+  Measure measure;
+};
+
+// VALIDATION §2; the column is a wide and 2a high, as in states/scenes/dam_break.json.
+double damBreakFrontError(Simulation& sim) {
+  const double a = 0.25, g = 9.81;
+  const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
+  const double Z[] = {1.11, 1.23, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00, 3.22, 3.44, 3.67};
+  // The experiment's gate took a finite time to lift: experiment time T is simulated T - shift.
+  const double shift = 0.175;
+  double sumRel = 0.0;
+  for (size_t k = 0; k < std::size(T); ++k) {
+    sim.advanceTo((T[k] - shift) * std::sqrt(a / (2 * g)));
+    sumRel += std::fabs(surgeFront(sim.particles(), sim.constants().h) / a - Z[k]) / Z[k];
+  }
+  return sumRel / std::size(T);
+}
+
+// VALIDATION §3 at L1, in the window of tests/unit/test_wave_flume.cpp: after the ramp and
+// the group's travel, before the absorber's reflection returns.
+double flumeHeightError(Simulation& sim) {
+  sim.advanceTo(sim.scene().run.endTime);
+  const double target = sim.scene().solids[1].motion->wave->wave.height;
+  const SampleTable& t = sim.samples();
+  const WaveStatistics s = waveStatistics(t.column(0), t.column("L1"), 18.0, 28.0);
+  return s.waves >= 2 ? std::fabs(s.meanHeight - target) / target : kNaN;
+}
+
+struct Row {
+  std::string option;
+  size_t particles = 0, fluidParticles = 0;
+  long steps = 0;
+  double wall = 0.0, error = kNaN;
+  std::string backend;
+};
+
+// The settings the options vary, so a baseline row says what it is the baseline of.
+std::string describe(const PhysicsSettings& p) {
+  char text[160];
+  std::snprintf(text, sizeof text, "baseline: %s h/dp %.3g c0 coefficient %g cfl %g delta-SPH %s",
+                p.kernel == KernelKind::CubicSpline ? "cubic" : "wendland", p.hOverDp, p.c0Coefficient, p.cfl,
+                p.deltaSph ? "on" : "off");
+  return text;
+}
+
+bool sameOptions(const PhysicsSettings& a, const PhysicsSettings& b) {
+  return a.kernel == b.kernel && a.hOverDp == b.hOverDp && a.c0Coefficient == b.c0Coefficient && a.cfl == b.cfl &&
+         a.deltaSph == b.deltaSph;
+}
+
+Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::string& option) {
+  std::vector<Override> overrides{parseOverride("dp=" + std::to_string(dp))};
+  if (!option.empty()) overrides.push_back(parseOverride(option));
+  return readScene(dir + "/" + c.scene + ".json", overrides);
+}
+
+// option "" is the scene as it is.
+Row runOne(const Scene& sc, const Case& c, const std::string& option, const BackendChoice& choice) {
+  Simulation sim(sc, choice);
+  Row r{option.empty() ? describe(sc.physics) : option};
+  try {
+    r.error = c.measure(sim);
+  } catch (const RunError& e) {
+    r.option += " (unstable)";
+    std::fprintf(stderr, "    unstable: %s\n", e.what());
+  }
+  r.particles = sim.particleCount();
+  r.fluidParticles = sim.fluidCount();
+  r.steps = sim.steps();
+  r.wall = sim.wallSeconds();
+  r.backend = sim.backend().name();
+  return r;
+}
+
+std::vector<double> parseList(const std::string& text) {
+  std::vector<double> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(std::stod(item));
+  return v;
+}
+
+struct Job {
+  const Case* c;
+  double dp;
+  std::string option;
+};
+
+// Coarse runs first and the finest last, so an interrupted sweep still has every case.
+std::vector<Job> plan(const Case& dam, const Case& flume, std::vector<double> damDp, std::vector<double> flumeDp,
+                      bool quick, bool skipFinest) {
+  const char* options[] = {"physics.kernel=cubic",   "physics.h_over_dp=1.2",      "physics.h_over_dp=1.5",
+                           "physics.h_over_dp=2.0",  "physics.delta_sph.enabled=false", "physics.c0_coefficient=10",
+                           "physics.c0_coefficient=20", "physics.c0_coefficient=40", "physics.cfl=0.1",
+                           "physics.cfl=0.3"};
+  if (quick) {
+    damDp.resize(std::min<size_t>(damDp.size(), 2));
+    flumeDp.resize(std::min<size_t>(flumeDp.size(), 1));
+  }
+  std::vector<double> damFinest, flumeFinest;
+  if (!quick && damDp.size() > 1) damFinest = {damDp.back()}, damDp.pop_back();
+  if (!quick && flumeDp.size() > 1) flumeFinest = {flumeDp.back()}, flumeDp.pop_back();
+  if (skipFinest) damFinest.clear(), flumeFinest.clear();
+  std::vector<Job> jobs;
+  for (double dp : damDp) jobs.push_back({&dam, dp, ""});
+  for (double dp : flumeDp) jobs.push_back({&flume, dp, ""});
+  // Options on the dam break at the finest dp before the finest (0.005; 0.01 with --quick),
+  // on the flume at its coarsest (0.3): the cheapest flume that still resolves H (H/dp = 5).
+  for (const char* o : options) jobs.push_back({&dam, damDp.back(), o});
+  if (!quick)
+    for (const char* o : options) jobs.push_back({&flume, flumeDp.front(), o});
+  for (double dp : damFinest) jobs.push_back({&dam, dp, ""});
+  for (double dp : flumeFinest) jobs.push_back({&flume, dp, ""});
+  return jobs;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr,
+                 "usage: speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto] "
+                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST]\n");
+    return 2;
+  }
+  const std::string dir = argv[1], outPath = argv[2];
+  bool quick = false, skipFinest = false;
+  BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
+  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.3, 0.2, 0.15};
+  for (int i = 3; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool hasValue = i + 1 < argc;
+    if (a == "--quick") quick = true;
+    else if (a == "--skip-finest") skipFinest = true;
+    else if (a == "--backend" && hasValue) choice.request = argv[++i];
+    else if (a == "--threads" && hasValue) choice.threads = std::stoi(argv[++i]);
+    else if (a == "--dam-dp" && hasValue) damDp = parseList(argv[++i]);
+    else if (a == "--flume-dp" && hasValue) flumeDp = parseList(argv[++i]);
+    else {
+      std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  const Case dam{"dam_break", "dam_break", "mean |Z-Z_MM|/Z_MM", damBreakFrontError};
+  const Case flume{"flume", "flume_short", "|H_L1-H|/H", flumeHeightError};
+  const std::vector<Job> jobs = plan(dam, flume, damDp, flumeDp, quick, skipFinest);
+
+  std::ofstream out(outPath);
+  if (!out) {
+    std::fprintf(stderr, "speed_vs_error: cannot write %s\n", outPath.c_str());
+    return 5;
+  }
+  out << "case,dp,option,particles,fluid_particles,steps,wall_s,particle_steps_per_s,error,metric,backend\n";
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    const Job& j = jobs[k];
+    std::fprintf(stderr, "[%zu/%zu] %s dp %g %s ...\n", k + 1, jobs.size(), j.c->name, j.dp, j.option.c_str());
+    Row r;
+    try {
+      const Scene sc = sceneAt(dir, *j.c, j.dp, j.option);
+      if (!j.option.empty() && sameOptions(sc.physics, sceneAt(dir, *j.c, j.dp, "").physics)) {
+        std::fprintf(stderr, "    the scene's own setting: its baseline row stands for it\n");
+        continue;
+      }
+      r = runOne(sc, *j.c, j.option, choice);
+    } catch (const SceneError& e) {  // e.g. a piston thinner than 2h at a large h/dp
+      r.option = j.option + " (scene rejected)";
+      std::fprintf(stderr, "    %s\n", e.what());
+    }
+    const double rate = r.wall > 0 ? double(r.particles) * double(r.steps) / r.wall : kNaN;
+    std::fprintf(stderr, "    %zu particles, %ld steps, %.1f s, %.3g particle-steps/s, error %.4g\n", r.particles,
+                 r.steps, r.wall, rate, r.error);
+    char line[512];
+    std::snprintf(line, sizeof line, "%s,%g,%s,%zu,%zu,%ld,%.3f,%.4g,%.6g,%s,%s\n", j.c->name, j.dp, r.option.c_str(),
+                  r.particles, r.fluidParticles, r.steps, r.wall, rate, r.error, j.c->metric, r.backend.c_str());
+    out << line << std::flush;  // every row as it comes: a cut-off sweep keeps its rows
+  }
+  return 0;
+}
