@@ -1,6 +1,6 @@
 // Speed against error (issue 6), not a test: each run is one CSV row with its size, wall
 // time, particle-steps/s (VALIDATION §6: all particles, fluid and boundary, times full
-// predictor-corrector steps, over the wall seconds spent advancing) and its error:
+// predictor-corrector steps, over the wall seconds spent advancing), its CPU seconds, its error:
 //   dam_break  front vs Martin & Moyce (1952), mean |dZ|/Z with the usual +0.175 T shift (§2)
 //   flume      H at gauge L1 (24.6 m, t = 18-28 s) vs the piston's target H, which Biesel's
 //              stroke generates exactly in linear theory (§3)
@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -70,7 +71,7 @@ struct Row {
   std::string option;
   size_t particles = 0, fluidParticles = 0;
   long steps = 0;
-  double wall = 0.0, error = kNaN;
+  double wall = 0.0, cpu = 0.0, error = kNaN;
   std::string backend;
 };
 
@@ -98,6 +99,9 @@ Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::strin
 Row runOne(const Scene& sc, const Case& c, const std::string& option, const BackendChoice& choice) {
   Simulation sim(sc, choice);
   Row r{option.empty() ? describe(sc.physics) : option};
+  // CPU seconds beside the wall seconds: on a shared machine the wall time of a one-thread
+  // run grows with the other load, its CPU time does not.
+  const std::clock_t cpu0 = std::clock();
   try {
     r.error = c.measure(sim);
   } catch (const RunError& e) {
@@ -108,6 +112,7 @@ Row runOne(const Scene& sc, const Case& c, const std::string& option, const Back
   r.fluidParticles = sim.fluidCount();
   r.steps = sim.steps();
   r.wall = sim.wallSeconds();
+  r.cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.backend = sim.backend().name();
   return r;
 }
@@ -189,7 +194,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "speed_vs_error: cannot write %s\n", outPath.c_str());
     return 5;
   }
-  out << "case,dp,option,particles,fluid_particles,steps,wall_s,particle_steps_per_s,error,metric,backend\n";
+  out << "case,dp,option,particles,fluid_particles,steps,wall_s,cpu_s,particle_steps_per_s,error,metric,backend\n";
   for (size_t k = 0; k < jobs.size(); ++k) {
     const Job& j = jobs[k];
     std::fprintf(stderr, "[%zu/%zu] %s dp %g %s ...\n", k + 1, jobs.size(), j.c->name, j.dp, j.option.c_str());
@@ -206,11 +211,11 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "    %s\n", e.what());
     }
     const double rate = r.wall > 0 ? double(r.particles) * double(r.steps) / r.wall : kNaN;
-    std::fprintf(stderr, "    %zu particles, %ld steps, %.1f s, %.3g particle-steps/s, error %.4g\n", r.particles,
-                 r.steps, r.wall, rate, r.error);
+    std::fprintf(stderr, "    %zu particles, %ld steps, %.1f s (CPU %.1f s), %.3g particle-steps/s, error %.4g\n",
+                 r.particles, r.steps, r.wall, r.cpu, rate, r.error);
     char line[512];
-    std::snprintf(line, sizeof line, "%s,%g,%s,%zu,%zu,%ld,%.3f,%.4g,%.6g,%s,%s\n", j.c->name, j.dp, r.option.c_str(),
-                  r.particles, r.fluidParticles, r.steps, r.wall, rate, r.error, j.c->metric, r.backend.c_str());
+    std::snprintf(line, sizeof line, "%s,%g,%s,%zu,%zu,%ld,%.3f,%.3f,%.4g,%.6g,%s,%s\n", j.c->name, j.dp, r.option.c_str(),
+                  r.particles, r.fluidParticles, r.steps, r.wall, r.cpu, rate, r.error, j.c->metric, r.backend.c_str());
     out << line << std::flush;  // every row as it comes: a cut-off sweep keeps its rows
   }
   return 0;
