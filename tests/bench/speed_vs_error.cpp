@@ -5,10 +5,13 @@
 //   flume      H at gauge L1 (24.6 m, t = 18-28 s) vs the piston's target H, which Biesel's
 //              stroke generates exactly in linear theory (§3)
 // A resolution sweep per case, then the speed-for-accuracy options varied one at a time from
-// the scene's settings. A run that goes unstable is a row with error NaN.
+// the scene's settings. A run that goes unstable is a row with error NaN; a scene the reader
+// rejects (a piston thinner than 2h at a large h/dp) a row with no particles; an option equal
+// to the scene's own setting is not run again, its baseline row stands for it.
 //   speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto]
 //                  [--threads N] [--dam-dp LIST] [--flume-dp LIST]
-// LIST is comma-separated, coarse to fine; --skip-finest drops the last dp of each list.
+// Defaults: cpu, one thread. LIST is comma-separated, coarse to fine; --skip-finest drops the
+// last dp of each list.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -130,7 +133,16 @@ struct Job {
   std::string option;
 };
 
+// The finest dp of a sweep (none for a sweep of one), taken off it: it runs last.
+std::vector<double> takeFinest(std::vector<double>& dps) {
+  if (dps.size() < 2) return {};
+  const double finest = dps.back();
+  dps.pop_back();
+  return {finest};
+}
+
 // Coarse runs first and the finest last, so an interrupted sweep still has every case.
+// --quick: the two coarsest dam-break dp and the coarsest flume dp, options on the dam break only.
 std::vector<Job> plan(const Case& dam, const Case& flume, std::vector<double> damDp, std::vector<double> flumeDp,
                       bool quick, bool skipFinest) {
   const char* options[] = {"physics.kernel=cubic",   "physics.h_over_dp=1.2",      "physics.h_over_dp=1.5",
@@ -141,9 +153,8 @@ std::vector<Job> plan(const Case& dam, const Case& flume, std::vector<double> da
     damDp.resize(std::min<size_t>(damDp.size(), 2));
     flumeDp.resize(std::min<size_t>(flumeDp.size(), 1));
   }
-  std::vector<double> damFinest, flumeFinest;
-  if (!quick && damDp.size() > 1) damFinest = {damDp.back()}, damDp.pop_back();
-  if (!quick && flumeDp.size() > 1) flumeFinest = {flumeDp.back()}, flumeDp.pop_back();
+  std::vector<double> damFinest = quick ? std::vector<double>{} : takeFinest(damDp);
+  std::vector<double> flumeFinest = quick ? std::vector<double>{} : takeFinest(flumeDp);
   if (skipFinest) damFinest.clear(), flumeFinest.clear();
   std::vector<Job> jobs;
   for (double dp : damDp) jobs.push_back({&dam, dp, ""});
