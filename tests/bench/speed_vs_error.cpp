@@ -116,7 +116,7 @@ Row runOne(const Scene& sc, const Case& c, const std::string& option, const Back
   r.steps = sim.steps();
   r.wall = sim.wallSeconds();
   r.cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
-  r.backend = sim.backend().name();
+  r.backend = sim.backend().name() + " (" + sim.backend().device() + ")";
   return r;
 }
 

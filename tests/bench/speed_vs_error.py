@@ -236,6 +236,15 @@ def contention(rows):
             "above it the run waited for the core).")
 
 
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            names = [line.split(":", 1)[1].strip() for line in f if line.startswith("model name")]
+    except OSError:
+        return "unknown CPU"
+    return f"{names[0]} ({len(names)} logical cores)" if names else "unknown CPU"
+
+
 def main():
     args = parse_args()
     os.makedirs(args.out, exist_ok=True)
@@ -247,7 +256,8 @@ def main():
     plot(rows, png)
     backends = sorted({r["backend"] for r in rows if r["backend"]})
     md = ["# Speed against error (issue 6)", "",
-          f"From `{os.path.basename(csv_path)}` (backend {', '.join(backends)}). Errors: "
+          f"From `{os.path.basename(csv_path)}` (backend {', '.join(backends)}; report written on {cpu_model()}). "
+          "Errors: "
           + "; ".join(f"**{c}**: {t}" for c, t in CASES.items()) + ". "
           "Particle-steps/s counts all particles, fluid and boundary (VALIDATION §6); wall s is the time spent "
           "advancing the run, CPU s the process CPU time of the run including the error's evaluation. "
