@@ -9,13 +9,24 @@ namespace {
 
 using namespace sph;
 
-// One settled run serves all three checks.
+// One 60 s run (VALIDATION §1's long quiet run, about 350 000 steps at dp = 0.025 m)
+// serves all checks; every second it records the fastest fluid particle and any fluid
+// particle through a wall.
 class Hydrostatic : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    scene_ = new Scene(readScene(SPHFLUME_SCENES "/still_tank.json"));
+    scene_ = new Scene(readScene(SPHFLUME_SCENES "/still_tank.json",
+                                 {parseOverride("dp=0.025"), parseOverride("run.end_time=60")}));
     sim_ = new Simulation(*scene_, BackendChoice{"cpu", 0});
-    sim_->advanceTo(scene_->run.endTime);
+    for (int t = 1; t <= int(scene_->run.endTime); ++t) {
+      sim_->advanceTo(t);
+      const ParticleSet<2>& ps = sim_->particles();
+      for (size_t i = 0; i < ps.size(); ++i) {
+        if (ps.type[i] != kParticleFluid) continue;
+        maxSpeed_ = std::max(maxSpeed_, std::sqrt(double(dot(ps.vel[i], ps.vel[i]))));
+        if (ps.pos[i][0] <= 0.f || ps.pos[i][0] >= 1.f || ps.pos[i][1] <= 0.f) ++throughWalls_;
+      }
+    }
   }
   static void TearDownTestSuite() {
     delete sim_;
@@ -23,12 +34,16 @@ class Hydrostatic : public ::testing::Test {
   }
   static Scene* scene_;
   static Simulation* sim_;
+  static double maxSpeed_;
+  static long throughWalls_;
   const double d = 0.5, rho0g = 1000.0 * 9.81;
 };
 Scene* Hydrostatic::scene_ = nullptr;
 Simulation* Hydrostatic::sim_ = nullptr;
+double Hydrostatic::maxSpeed_ = 0.0;
+long Hydrostatic::throughWalls_ = 0;
 
-// Probe pressures averaged over the last second (after one second of settling).
+// Probe pressures averaged over the last second of the run.
 std::vector<double> settledProbeMeans(const Scene& sc, const SampleTable& t) {
   std::vector<double> mean(sc.probes.size(), 0.0);
   int n = 0;
@@ -67,18 +82,15 @@ TEST_F(Hydrostatic, FreeSurfaceStaysFlatAtTheStillWaterDepth) {
 }
 
 TEST_F(Hydrostatic, NoParticleThroughAWallAndMassUnchanged) {
-  const ParticleSet<2>& ps = sim_->particles();
-  double maxSpeed = 0.0;
-  for (size_t i = 0; i < ps.size(); ++i) {
-    if (ps.type[i] != kParticleFluid) continue;
-    EXPECT_GT(ps.pos[i][0], 0.f);
-    EXPECT_LT(ps.pos[i][0], 1.f);
-    EXPECT_GT(ps.pos[i][1], 0.f);
-    maxSpeed = std::max(maxSpeed, std::sqrt(double(dot(ps.vel[i], ps.vel[i]))));
-  }
+  EXPECT_EQ(throughWalls_, 0);
   EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
-  // Still water stays still: residual currents under 2 % of the long-wave speed sqrt(g d).
-  EXPECT_LT(maxSpeed, 0.02 * std::sqrt(9.81 * d));
+}
+
+TEST_F(Hydrostatic, StillWaterStaysStillForSixtySeconds) {
+  // Residual currents, checked every second, under 1 % of the long-wave speed sqrt(g d).
+  std::printf("fastest fluid particle over 60 s: %.5f m/s (1 %% of sqrt(g d) = %.5f m/s)\n", maxSpeed_,
+              0.01 * std::sqrt(9.81 * d));
+  EXPECT_LT(maxSpeed_, 0.01 * std::sqrt(9.81 * d));
 }
 
 }  // namespace

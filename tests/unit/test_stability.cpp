@@ -1,0 +1,253 @@
+// Issue 6's hard cases at a CI-friendly resolution: a dam break through a screen of thin
+// plates, a high-speed impact on a vertical wall, and a standing wave for 100 periods.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sphflume/gauges.hpp"
+#include "sphflume/simulation.hpp"
+
+namespace {
+
+using namespace sph;
+
+constexpr double kG = 9.81, kRho0 = 1000.0;
+
+Scene sceneWith(const std::string& path, const std::vector<std::string>& sets = {}) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parseOverride(s));
+  return readScene(path, o);
+}
+
+double maxFluidSpeed(const ParticleSet<2>& ps) {
+  double m = 0.0;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) m = std::max(m, std::sqrt(double(dot(ps.vel[i], ps.vel[i]))));
+  return m;
+}
+
+// Fluid particles outside the tank's inner box [0, L] x [0, inf).
+long fluidOutsideTank(const ParticleSet<2>& ps, double length) {
+  long n = 0;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid && (ps.pos[i][0] <= 0.f || ps.pos[i][0] >= length || ps.pos[i][1] <= 0.f)) ++n;
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------
+// A dam break (Martin & Moyce's column) through a screen of 0.02 m plates with 0.03 m gaps
+// (2 dp and 3 dp, the thinnest plate and narrowest gap the scene reader accepts) up to
+// z = 1 m, twice the column, so that the splash the screen throws up stays in front of it.
+class PlatesDamBreak : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const Scene sc = sceneWith(SPHFLUME_SCENES "/dam_break_plates.json");
+    const Breakwater& bw = sc.breakwaters.at(0);
+    const double xRow = bw.rows.at(0), half = 0.5 * bw.thickness;
+    auto inPlateBand = [&](double z) {
+      for (double zb = bw.zBottom; zb + bw.plateHeight <= bw.zTop + 1e-9; zb += bw.plateHeight + bw.gap)
+        if (z >= zb && z <= zb + bw.plateHeight) return true;
+      return false;
+    };
+    Simulation sim(sc, BackendChoice{"cpu", 0});
+    // Between two checks no particle moves more than half a plate thickness (Ritter's
+    // front speed 2 sqrt(g 2a) bounds every speed of a dam break), so a particle that went
+    // through a plate is seen inside it, and a side change is seen at the row.
+    const double ritter = 2.0 * std::sqrt(kG * 0.5);
+    const double interval = 0.9 * half / ritter;
+    const ParticleSet<2>& start = sim.particles();
+    std::vector<int> side(start.size(), -1);
+    std::vector<float> zBefore(start.size());
+    for (size_t i = 0; i < start.size(); ++i) zBefore[i] = start.pos[i][1];
+    for (double t = interval; t < sc.run.endTime + 0.5 * interval; t += interval) {
+      sim.advanceTo(std::min(t, sc.run.endTime));
+      const ParticleSet<2>& ps = sim.particles();
+      for (size_t i = 0; i < ps.size(); ++i) {
+        if (ps.type[i] != kParticleFluid) continue;
+        const double x = ps.pos[i][0], z = ps.pos[i][1];
+        if (std::fabs(x - xRow) < half && inPlateBand(z)) ++insidePlates_;
+        const int s = x < xRow ? -1 : 1;
+        if (s != side[i]) {
+          const double zCross = 0.5 * (z + zBefore[i]);
+          if (inPlateBand(zCross)) {
+            ++throughPlates_;
+          } else if (zCross > bw.zTop) {
+            ++overTheTop_;
+          } else {
+            ++throughGaps_;
+          }
+          side[i] = s;
+        }
+        zBefore[i] = float(z);
+      }
+    }
+    for (int s : side) downstream_ += s > 0 ? 1 : 0;
+    fluid_ = long(sim.fluidCount());
+    massExact_ = sim.fluidMass() == sim.initialFluidMass();
+    outside_ = fluidOutsideTank(sim.particles(), 1.61);
+  }
+  static long insidePlates_, throughPlates_, throughGaps_, overTheTop_, downstream_, fluid_, outside_;
+  static bool massExact_;
+};
+long PlatesDamBreak::insidePlates_ = 0, PlatesDamBreak::throughPlates_ = 0, PlatesDamBreak::throughGaps_ = 0,
+     PlatesDamBreak::overTheTop_ = 0, PlatesDamBreak::downstream_ = 0, PlatesDamBreak::fluid_ = 0,
+     PlatesDamBreak::outside_ = 0;
+bool PlatesDamBreak::massExact_ = false;
+
+TEST_F(PlatesDamBreak, NoFluidParticleEverCrossesAPlate) {
+  std::printf("crossings: %ld through gaps, %ld over the top, %ld through plates; %ld particle-checks inside a plate\n",
+              throughGaps_, overTheTop_, throughPlates_, insidePlates_);
+  EXPECT_EQ(throughPlates_, 0);
+  EXPECT_EQ(insidePlates_, 0);
+  EXPECT_EQ(outside_, 0);
+  EXPECT_TRUE(massExact_);
+}
+
+TEST_F(PlatesDamBreak, TheWaterGoesThroughTheGaps) {
+  std::printf("%ld of %ld fluid particles downstream of the screen at the end\n", downstream_, fluid_);
+  // The screen is 3/7 open below z = 1 m and the surge reaches it at full depth: much of
+  // the water (more than a tenth) must pass, and only through the gaps (the surge is lower
+  // than the top).
+  EXPECT_GT(throughGaps_, fluid_ / 10);
+  EXPECT_GT(downstream_, fluid_ / 10);
+  EXPECT_EQ(overTheTop_, 0);
+}
+
+// ---------------------------------------------------------------------------------------
+// A 1 m column released 0.8 m from a vertical wall: the surge hits it at about 4-5 m/s and
+// throws a thin jet up the wall (the tank is 3 m high for it).
+double fluidEnergy(Simulation& sim) {  // kinetic + potential, J per metre of width
+  const ParticleSet<2>& ps = sim.particles();
+  const double m = sim.constants().mass;
+  double e = 0.0;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) e += m * (kG * ps.pos[i][1] + 0.5 * dot(ps.vel[i], ps.vel[i]));
+  return e;
+}
+
+TEST(WallImpact, FinitePressurePeakNoBlowUpNothingThroughTheWall) {
+  const Scene sc = sceneWith(SPHFLUME_SCENES "/wall_impact.json");
+  const double length = 1.2;
+  Simulation sim(sc, BackendChoice{"cpu", 0});
+  const double h = sim.constants().h, c0 = sim.constants().c0;
+  // The energy the run may ever have: the column's potential energy plus the elastic energy
+  // of its initial hydrostatic compression, sum m p^2 / (2 rho0^2 c0^2) (linearised EOS).
+  double budget = fluidEnergy(sim);
+  const std::vector<float> p0 = sim.pressures();
+  for (size_t i = 0; i < p0.size(); ++i)
+    if (sim.particles().type[i] == kParticleFluid) budget += sim.constants().mass * p0[i] * p0[i] / (2 * kRho0 * kRho0 * c0 * c0);
+  // Front speed just before it reaches the wall, from the front position every 10 ms.
+  double front = 0.0, frontSpeed = 0.0, tImpact = -1.0;
+  const double every = 0.01;
+  for (double t = every; tImpact < 0.0 && t < sc.run.endTime; t += every) {
+    sim.advanceTo(t);
+    const double f = surgeFront(sim.particles(), h);
+    if (f >= length - 2.0 * h) {
+      tImpact = t;
+    } else {
+      frontSpeed = (f - front) / every;
+    }
+    front = f;
+  }
+  ASSERT_GT(tImpact, 0.0) << "the surge never reached the wall";
+  double maxEnergy = 0.0;
+  for (double t = tImpact; t < sc.run.endTime - 1e-9;) {
+    t = std::min(t + 0.02, sc.run.endTime);
+    sim.advanceTo(t);
+    maxEnergy = std::max(maxEnergy, fluidEnergy(sim));
+  }
+  double peak = 0.0;
+  for (const auto& row : sim.samples().rows)
+    for (size_t c = 1 + sc.gauges.size(); c < row.size(); ++c) peak = std::max(peak, row[c]);
+  const double ritter = 2.0 * std::sqrt(kG * 1.0);  // the fastest front a 1 m column can have
+  std::printf("front %.2f m/s at t = %.3f s; peak wall pressure %.0f Pa (stagnation %.0f Pa, water hammer %.0f Pa); "
+              "energy after impact at most %.2f of the initial budget\n",
+              frontSpeed, tImpact, peak, 0.5 * kRho0 * frontSpeed * frontSpeed, kRho0 * c0 * ritter, maxEnergy / budget);
+  ASSERT_TRUE(std::isfinite(peak));
+  // The arriving flow is stopped at the wall, so the peak is at least its stagnation pressure;
+  // in a fluid of sound speed c0 no impact exceeds the water-hammer pressure rho0 c0 U.
+  EXPECT_GT(peak, 0.5 * kRho0 * frontSpeed * frontSpeed);
+  EXPECT_LT(peak, kRho0 * c0 * ritter);
+  // No blow-up: a dissipative flow released from rest never gains energy.
+  EXPECT_LE(maxEnergy, budget);
+  EXPECT_EQ(fluidOutsideTank(sim.particles(), length), 0);
+  EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
+}
+
+// ---------------------------------------------------------------------------------------
+// The first sloshing mode of a 1 m tank with 0.5 m of water (tests/pvbatch/scenes/sloshing.json,
+// a 0.03 m cosine) for 100 periods, at dp = 0.025 m and c0 = 10 sqrt(g d) to keep CI short.
+class LongSloshing : public ::testing::Test {
+ protected:
+  static constexpr double kDepth = 0.5, kLength = 1.0;
+  static double period() {
+    const double k = M_PI / kLength;
+    return 2.0 * M_PI / std::sqrt(kG * k * std::tanh(k * kDepth));
+  }
+  static void SetUpTestSuite() {
+    scene_ = new Scene(sceneWith(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json",
+                                 {"dp=0.025", "physics.c0_coefficient=10", "run.end_time=" + std::to_string(100 * period()),
+                                  "run.gauge_interval=0.01",
+                                  R"(probes=[{"name": "bed", "point": [0.5, 0.05]}])"}));
+    sim_ = new Simulation(*scene_, BackendChoice{"cpu", 0});
+    sim_->advanceTo(scene_->run.endTime);
+  }
+  static void TearDownTestSuite() {
+    delete sim_;
+    delete scene_;
+  }
+  // Mean over [from, to) periods of a column.
+  static double meanOver(const std::string& column, double from, double to) {
+    const std::vector<double> t = sim_->samples().column(0), v = sim_->samples().column(column);
+    double s = 0.0;
+    int n = 0;
+    for (size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= from * period() && t[k] < to * period()) s += v[k], ++n;
+    return s / n;
+  }
+  // RMS of the bed pressure about its 0.1 s running mean over [from, to) periods: the
+  // acoustic noise (the sloshing itself varies over 1.18 s and is removed).
+  static double pressureNoise(double from, double to) {
+    const std::vector<double> t = sim_->samples().column(0), p = sim_->samples().column("bed");
+    const int half = 5;  // samples either side: 0.05 s at the 0.01 s gauge interval
+    double s = 0.0;
+    int n = 0;
+    for (size_t k = half; k + half < t.size(); ++k) {
+      if (t[k] < from * period() || t[k] >= to * period()) continue;
+      const double mean = std::accumulate(p.begin() + long(k) - half, p.begin() + long(k) + half + 1, 0.0) / (2 * half + 1);
+      s += (p[k] - mean) * (p[k] - mean), ++n;
+    }
+    return std::sqrt(s / n);
+  }
+  static Scene* scene_;
+  static Simulation* sim_;
+};
+Scene* LongSloshing::scene_ = nullptr;
+Simulation* LongSloshing::sim_ = nullptr;
+
+TEST_F(LongSloshing, MassExactAndNothingThroughAWall) {
+  EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
+  EXPECT_EQ(fluidOutsideTank(sim_->particles(), kLength), 0);
+}
+
+TEST_F(LongSloshing, MeanWaterLevelDoesNotDrift) {
+  // The node of the first mode (middle) and the mean of the two antinodes (the mode cancels)
+  // both show the mean level; over whole periods the wave averages out.
+  const double early = 0.5 * (meanOver("middle", 5, 15) + 0.5 * (meanOver("left", 5, 15) + meanOver("right", 5, 15)));
+  const double late = 0.5 * (meanOver("middle", 90, 100) + 0.5 * (meanOver("left", 90, 100) + meanOver("right", 90, 100)));
+  std::printf("mean level over periods 5-15: %.4f m, over 90-100: %.4f m\n", early, late);
+  // A drift would be a mass-conserving change of density: allow a tenth of a particle layer.
+  EXPECT_NEAR(late, early, 0.1 * scene_->dp);
+}
+
+TEST_F(LongSloshing, PressureNoiseDoesNotGrow) {
+  const double early = pressureNoise(5, 15), late = pressureNoise(90, 100);
+  std::printf("bed pressure noise: %.1f Pa over periods 5-15, %.1f Pa over 90-100 (rho g d = %.0f Pa)\n", early, late,
+              kRho0 * kG * kDepth);
+  EXPECT_LE(late, 1.25 * early);
+  EXPECT_LT(late, 0.01 * kRho0 * kG * kDepth);
+}
+
+}  // namespace
