@@ -1,5 +1,6 @@
 // Issue 6's hard cases at a CI-friendly resolution: a dam break through a screen of thin
-// plates, a high-speed impact on a vertical wall, and a standing wave for 100 periods.
+// plates, a high-speed impact on a vertical wall, and a standing wave for 100 periods; and
+// the standing wave's period converging to linear theory as dp shrinks.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -179,16 +180,17 @@ TEST(WallImpact, FinitePressurePeakNoBlowUpNothingThroughTheWall) {
 // ---------------------------------------------------------------------------------------
 // The first sloshing mode of a 1 m tank with 0.5 m of water (tests/pvbatch/scenes/sloshing.json,
 // a 0.03 m cosine) for 100 periods, at dp = 0.025 m and c0 = 10 sqrt(g d) to keep CI short.
+constexpr double kSloshDepth = 0.5, kSloshLength = 1.0;
+double linearPeriod() {  // first mode, k = pi / L, w^2 = g k tanh(k d)
+  const double k = M_PI / kSloshLength;
+  return 2.0 * M_PI / std::sqrt(kG * k * std::tanh(k * kSloshDepth));
+}
+
 class LongSloshing : public ::testing::Test {
  protected:
-  static constexpr double kDepth = 0.5, kLength = 1.0;
-  static double period() {
-    const double k = M_PI / kLength;
-    return 2.0 * M_PI / std::sqrt(kG * k * std::tanh(k * kDepth));
-  }
   static void SetUpTestSuite() {
     scene_ = new Scene(sceneWith(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json",
-                                 {"dp=0.025", "physics.c0_coefficient=10", "run.end_time=" + std::to_string(100 * period()),
+                                 {"dp=0.025", "physics.c0_coefficient=10", "run.end_time=" + std::to_string(100 * linearPeriod()),
                                   "run.gauge_interval=0.01",
                                   R"(probes=[{"name": "bed", "point": [0.5, 0.05]}])"}));
     sim_ = new Simulation(*scene_, BackendChoice{"cpu", 0});
@@ -204,7 +206,7 @@ class LongSloshing : public ::testing::Test {
     double s = 0.0;
     int n = 0;
     for (size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= from * period() && t[k] < to * period()) s += v[k], ++n;
+      if (t[k] >= from * linearPeriod() && t[k] < to * linearPeriod()) s += v[k], ++n;
     return s / n;
   }
   // RMS of the bed pressure about its 0.1 s running mean over [from, to) periods: the
@@ -215,7 +217,7 @@ class LongSloshing : public ::testing::Test {
     double s = 0.0;
     int n = 0;
     for (size_t k = half; k + half < t.size(); ++k) {
-      if (t[k] < from * period() || t[k] >= to * period()) continue;
+      if (t[k] < from * linearPeriod() || t[k] >= to * linearPeriod()) continue;
       const double mean = std::accumulate(p.begin() + long(k) - half, p.begin() + long(k) + half + 1, 0.0) / (2 * half + 1);
       s += (p[k] - mean) * (p[k] - mean), ++n;
     }
@@ -229,7 +231,7 @@ Simulation* LongSloshing::sim_ = nullptr;
 
 TEST_F(LongSloshing, MassExactAndNothingThroughAWall) {
   EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
-  EXPECT_EQ(fluidOutsideTank(sim_->particles(), kLength), 0);
+  EXPECT_EQ(fluidOutsideTank(sim_->particles(), kSloshLength), 0);
 }
 
 TEST_F(LongSloshing, MeanWaterLevelDoesNotDrift) {
@@ -245,9 +247,40 @@ TEST_F(LongSloshing, MeanWaterLevelDoesNotDrift) {
 TEST_F(LongSloshing, PressureNoiseDoesNotGrow) {
   const double early = pressureNoise(5, 15), late = pressureNoise(90, 100);
   std::printf("bed pressure noise: %.1f Pa over periods 5-15, %.1f Pa over 90-100 (rho g d = %.0f Pa)\n", early, late,
-              kRho0 * kG * kDepth);
+              kRho0 * kG * kSloshDepth);
   EXPECT_LE(late, 1.25 * early);
-  EXPECT_LT(late, 0.01 * kRho0 * kG * kDepth);
+  EXPECT_LT(late, 0.01 * kRho0 * kG * kSloshDepth);
+}
+
+// ---------------------------------------------------------------------------------------
+// The sloshing period at dp = 0.04 and 0.02 m over 8 s (about 7 periods): short of linear
+// theory by a resolution error (the dynamic boundary's wall layer) that shrinks with dp.
+double sloshingPeriod(double dp) {
+  const Scene sc = sceneWith(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json",
+                             {"dp=" + std::to_string(dp), "run.end_time=8", "run.gauge_interval=0.005"});
+  Simulation sim(sc, BackendChoice{"cpu", 0});
+  sim.advanceTo(sc.run.endTime);
+  const std::vector<double> t = sim.samples().column(0), left = sim.samples().column("left");
+  const double mean = std::accumulate(left.begin(), left.end(), 0.0) / double(left.size());
+  std::vector<double> crossings;
+  for (size_t k = 1; k < t.size(); ++k) {
+    const double a = left[k - 1] - mean, b = left[k] - mean;
+    if ((a > 0.0) != (b > 0.0)) crossings.push_back(t[k - 1] + (t[k] - t[k - 1]) * a / (a - b));
+  }
+  EXPECT_GE(crossings.size(), 10u) << "dp " << dp;
+  return 2.0 * (crossings.back() - crossings.front()) / double(crossings.size() - 1);
+}
+
+TEST(SloshingPeriod, ConvergesToLinearTheoryAsDpShrinks) {
+  const double theory = linearPeriod();
+  const double coarse = sloshingPeriod(0.04), fine = sloshingPeriod(0.02);
+  const double extrapolated = 2.0 * fine - coarse;  // first order in dp
+  std::printf("period %.4f s at dp 0.04, %.4f s at dp 0.02, extrapolated %.4f s; linear theory %.4f s\n", coarse, fine,
+              extrapolated, theory);
+  EXPECT_LT(std::fabs(fine - theory), std::fabs(coarse - theory)) << "the period must converge";
+  // What a first-order extrapolation leaves: the spread of the crossing times over 7 periods
+  // (about 1 %) and the weakly nonlinear shift of a ka = 0.09 standing wave (about 1 %).
+  EXPECT_NEAR(extrapolated, theory, 0.03 * theory);
 }
 
 }  // namespace
