@@ -34,8 +34,10 @@ const char* kUsageText =
     "usage:\n"
     "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR] [--frames]\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
-    "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3 --scene SCENE.json]\n"
-    "           wave statistics of each column and, with three gauges, Mansard-Funke reflection, as JSON\n"
+    "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3] [--harmonics G1,G2,G3,...]\n"
+    "                  [--scene SCENE.json]\n"
+    "           wave statistics of each column and, with gauges of the scene, Mansard-Funke reflection and\n"
+    "           the second harmonic split into its bound and free waves, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
     "            4 run stopped as unstable (results so far are written), 5 output not writable,\n"
     "            6 interrupted by SIGINT/SIGTERM (results so far are written)\n";
@@ -47,6 +49,7 @@ struct Args {
   bool frames = false;          // run: write particle frames every output interval
   double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
   std::string reflection, sceneForAnalysis;  // analyze: three gauge names, the scene they are in
+  std::string harmonics;                     // analyze: three or more gauge names for the bound/free split
 };
 
 Args parseArgs(int argc, char** argv) {
@@ -75,6 +78,8 @@ Args parseArgs(int argc, char** argv) {
       (flag == "--from" ? a.from : a.to) = std::stod(value);
     } else if (flag == "--reflection" && a.command == "analyze") {
       a.reflection = value;
+    } else if (flag == "--harmonics" && a.command == "analyze") {
+      a.harmonics = value;
     } else if (flag == "--scene" && a.command == "analyze") {
       a.sceneForAnalysis = value;
     } else {
@@ -227,27 +232,53 @@ int run(const Args& a, const sph::Scene& sc) {
   return code;
 }
 
-// Mansard-Funke separation at three named gauges of the scene, at its wavemaker's wave.
-nlohmann::json reflection(const Args& a, const sph::SampleTable& t) {
-  if (a.sceneForAnalysis.empty()) throw std::invalid_argument("--reflection needs --scene SCENE.json for the gauge positions and the wave");
+// Named gauges of the analysed scene: their positions, their level series and the scene's
+// wavemaker wave (for its period and wavenumber).
+struct GaugeSet {
+  std::vector<double> x;
+  std::vector<std::vector<double>> levels;
+  sph::WaveParameters wave;
+};
+
+GaugeSet gaugeSet(const Args& a, const std::string& option, const std::string& list, const sph::SampleTable& t) {
+  if (a.sceneForAnalysis.empty()) throw std::invalid_argument(option + " needs --scene SCENE.json for the gauge positions and the wave");
   const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
   const sph::PistonWave* wave = nullptr;
   for (const sph::Solid& s : sc.solids)
     if (s.motion && s.motion->wave) wave = &*s.motion->wave;
   if (!wave) throw std::invalid_argument("scene " + a.sceneForAnalysis + " has no wavemaker to take the wave period from");
-  std::vector<std::vector<double>> levels;
-  std::vector<double> x;
-  std::stringstream names(a.reflection);
+  GaugeSet set{{}, {}, wave->wave};
+  std::stringstream names(list);
   for (std::string name; std::getline(names, name, ',');) {
     auto g = std::find_if(sc.gauges.begin(), sc.gauges.end(), [&](const sph::Gauge& x) { return x.name == name; });
-    if (g == sc.gauges.end()) throw std::invalid_argument("--reflection: no gauge '" + name + "' in " + a.sceneForAnalysis);
-    x.push_back(g->x);
-    levels.push_back(t.column(name));
+    if (g == sc.gauges.end()) throw std::invalid_argument(option + ": no gauge '" + name + "' in " + a.sceneForAnalysis);
+    set.x.push_back(g->x);
+    set.levels.push_back(t.column(name));
   }
+  return set;
+}
+
+// Mansard-Funke separation at three named gauges of the scene, at its wavemaker's wave.
+nlohmann::json reflection(const Args& a, const sph::SampleTable& t) {
+  const GaugeSet g = gaugeSet(a, "--reflection", a.reflection, t);
   const sph::ReflectionAnalysis r =
-      sph::separateIncidentReflected(t.column(0), levels, x, sph::wavenumber(wave->wave), wave->wave.period, a.from, a.to);
+      sph::separateIncidentReflected(t.column(0), g.levels, g.x, sph::wavenumber(g.wave), g.wave.period, a.from, a.to);
   return {{"gauges", a.reflection}, {"incident_height", 2 * r.incidentAmplitude}, {"reflected_height", 2 * r.reflectedAmplitude},
           {"coefficient", r.coefficient}};
+}
+
+// The second harmonic along named gauges split into its bound and free waves, beside Stokes'
+// second-order bound amplitude for the scene's wave.
+nlohmann::json secondHarmonic(const Args& a, const sph::SampleTable& t) {
+  const GaugeSet g = gaugeSet(a, "--harmonics", a.harmonics, t);
+  sph::WaveParameters doubled = g.wave;
+  doubled.period = 0.5 * g.wave.period;
+  const sph::SecondHarmonicAnalysis r = sph::separateBoundFree(t.column(0), g.levels, g.x, sph::wavenumber(g.wave),
+                                                               sph::wavenumber(doubled), g.wave.period, a.from, a.to);
+  return {{"gauges", a.harmonics},
+          {"bound_amplitude", r.boundAmplitude},
+          {"free_amplitude", r.freeAmplitude},
+          {"stokes_bound_amplitude", sph::stokesSecondHarmonic(g.wave)}};
 }
 
 // Wave statistics (zero up-crossing) of every column of a gauges.csv, for scripts.
@@ -270,6 +301,7 @@ int analyze(const Args& a) {
                                     {"min", num(lo)},                 {"max", num(hi)}};
   }
   if (!a.reflection.empty()) out["reflection"] = reflection(a, t);
+  if (!a.harmonics.empty()) out["second_harmonic"] = secondHarmonic(a, t);
   std::cout << out.dump(2) << "\n";
   return kOk;
 }

@@ -1,6 +1,7 @@
 #include "sphflume/wave_analysis.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -79,21 +80,48 @@ double harmonicAmplitude(const std::vector<double>& t, const std::vector<double>
   return std::abs(harmonicFit(t, level, period, n, t0, t1));
 }
 
+namespace {
+
+// Complex amplitudes A_j of wave trains exp(i kappa_j x) at the n-th harmonic that best explain
+// the gauges' n-th harmonics B_p = sum_j A_j exp(i kappa_j (x_p - x_0)) (least squares).
+Eigen::VectorXcd fitWaveTrains(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
+                               const std::vector<double>& x, const std::vector<double>& kappa, double period, int n, double t0,
+                               double t1) {
+  const Eigen::Index gauges = Eigen::Index(x.size()), trains = Eigen::Index(kappa.size());
+  Eigen::MatrixXcd M(gauges, trains);
+  Eigen::VectorXcd B(gauges);
+  for (Eigen::Index p = 0; p < gauges; ++p) {
+    for (Eigen::Index j = 0; j < trains; ++j)
+      M(p, j) = std::exp(std::complex<double>(0.0, kappa[size_t(j)] * (x[size_t(p)] - x[0])));
+    B(p) = harmonicFit(t, levels[size_t(p)], period, n, t0, t1);
+  }
+  return M.colPivHouseholderQr().solve(B);
+}
+
+}  // namespace
+
 ReflectionAnalysis separateIncidentReflected(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
                                              const std::vector<double>& x, double k, double period, double t0, double t1) {
   if (levels.size() != 3 || x.size() != 3) throw std::invalid_argument("reflection analysis needs exactly three gauges");
   // eta_p(t) = Re[B_p e^{-i w t}] with B_p = A_I e^{i k x_p} + A_R e^{-i k x_p}.
-  Eigen::Matrix<std::complex<double>, 3, 2> M;
-  Eigen::Matrix<std::complex<double>, 3, 1> B;
-  for (int p = 0; p < 3; ++p) {
-    const std::complex<double> phase(0.0, k * (x[size_t(p)] - x[0]));
-    M(p, 0) = std::exp(phase);
-    M(p, 1) = std::exp(-phase);
-    B(p) = harmonicFit(t, levels[size_t(p)], period, 1, t0, t1);
-  }
-  const Eigen::Matrix<std::complex<double>, 2, 1> A = M.colPivHouseholderQr().solve(B);
+  const Eigen::VectorXcd A = fitWaveTrains(t, levels, x, {k, -k}, period, 1, t0, t1);
   const double ai = std::abs(A(0)), ar = std::abs(A(1));
   return {ai, ar, ar / ai};
+}
+
+SecondHarmonicAnalysis separateBoundFree(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
+                                         const std::vector<double>& x, double k, double kFree, double period, double t0,
+                                         double t1) {
+  if (levels.size() < 3 || levels.size() != x.size())
+    throw std::invalid_argument("bound/free separation needs at least three gauges, each with its position");
+  const double spread = *std::max_element(x.begin(), x.end()) - *std::min_element(x.begin(), x.end());
+  const double beat = 2.0 * M_PI / std::fabs(2.0 * k - kFree);
+  if (spread < 0.25 * beat)
+    throw std::invalid_argument("bound/free separation: the gauges span " + std::to_string(spread) +
+                                " m, under a quarter of the beat length " + std::to_string(beat) +
+                                " m between the two waves; spread them further apart");
+  const Eigen::VectorXcd A = fitWaveTrains(t, levels, x, {2.0 * k, kFree}, period, 2, t0, t1);
+  return {std::abs(A(0)), std::abs(A(1))};
 }
 
 }  // namespace sph

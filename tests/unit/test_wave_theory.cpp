@@ -75,4 +75,24 @@ TEST(WaveAnalysis, MansardFunkeRecoversIncidentAndReflectedWaves) {
   EXPECT_NEAR(r.coefficient, ar / ai, 1e-9);
 }
 
+TEST(WaveAnalysis, BoundAndFreeSecondHarmonicsAreSeparated) {
+  // The seed's wave in 6 m of water: bound harmonic at 2k, free one at k2 of frequency 2w.
+  const WaveParameters first{1.5, 4.0, 6.0}, second{0.1, 2.0, 6.0};
+  const double k = wavenumber(first), k2 = wavenumber(second), w = 2 * M_PI / first.period;
+  const double bound = 0.10, free = 0.03;
+  const std::vector<double> x{8.0, 12.0, 16.0, 20.0, 24.6};
+  const auto t = times(0.02, 60.0);
+  std::vector<std::vector<double>> levels(x.size());
+  for (size_t p = 0; p < x.size(); ++p)
+    for (double s : t)
+      levels[p].push_back(0.75 * std::cos(k * x[p] - w * s) + bound * std::cos(2 * (k * x[p] - w * s)) +
+                          free * std::cos(k2 * x[p] - 2 * w * s + 1.1));
+  const SecondHarmonicAnalysis r = separateBoundFree(t, levels, x, k, k2, first.period, 10.0, 50.0);
+  EXPECT_NEAR(r.boundAmplitude, bound, 1e-9);
+  EXPECT_NEAR(r.freeAmplitude, free, 1e-9);
+  // Gauges too close together to tell the two waves apart are an error, not a guess.
+  EXPECT_THROW(separateBoundFree(t, {levels[0], levels[0], levels[0]}, {8.0, 8.5, 9.0}, k, k2, first.period, 10.0, 50.0),
+               std::invalid_argument);
+}
+
 }  // namespace

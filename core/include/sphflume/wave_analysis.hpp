@@ -1,6 +1,7 @@
 #pragma once
 // Analysis of water-level time series: wave heights (zero up-crossing), harmonic amplitudes,
-// and incident/reflected separation with three gauges (Mansard & Funke 1980).
+// incident/reflected separation with three gauges (Mansard & Funke 1980), and the second
+// harmonic split into its bound and free waves.
 #include <vector>
 
 namespace sph {
@@ -31,5 +32,17 @@ struct ReflectionAnalysis {
 // absorber), wavenumber k, their level series sampled at the same times t, window [t0, t1].
 ReflectionAnalysis separateIncidentReflected(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
                                              const std::vector<double>& x, double k, double period, double t0, double t1);
+
+struct SecondHarmonicAnalysis {
+  double boundAmplitude;  // locked to the first harmonic: wavenumber 2k (Stokes' cos 2 theta term)
+  double freeAmplitude;   // shed by the wavemaker: wavenumber kFree of frequency 2 w (dispersion)
+};
+
+// The second harmonic at N >= 3 gauges x (m) split into the bound and the free wave, both
+// travelling towards +x, by least squares. The gauges must span a good part of the beat
+// length 2 pi / |2k - kFree| over which the two drift in and out of phase.
+SecondHarmonicAnalysis separateBoundFree(const std::vector<double>& t, const std::vector<std::vector<double>>& levels,
+                                         const std::vector<double>& x, double k, double kFree, double period, double t0,
+                                         double t1);
 
 }  // namespace sph
