@@ -53,7 +53,7 @@ class CpuBackend final : public Backend<D> {
     StepMaxima m;
     binAndSort(m);
     if (m.fault != Fault::None) return m;
-    evaluate(pos_, vel_, rho_, m);
+    evaluate<Pass::RecordNeighbours>(pos_, vel_, rho_, m);
     return m;
   }
 
@@ -70,7 +70,7 @@ class CpuBackend final : public Backend<D> {
       }
     }
     StepMaxima unused;
-    evaluate(posStar_, velStar_, rhoStar_, unused);
+    evaluate<Pass::ReuseNeighbours>(posStar_, velStar_, rhoStar_, unused);
 #pragma omp parallel for schedule(static) num_threads(threads_)
     for (long i = 0; i < n; ++i) {
       if (type_[i] == kParticleFluid) {
@@ -129,31 +129,48 @@ class CpuBackend final : public Backend<D> {
     a.swap(sorted);
   }
 
+  // The first force evaluation of a step scans the 3^D cells and records each particle's
+  // candidates within the cell size 2h (1 + skin); the time step keeps every pair that comes
+  // within 2h during the step inside that radius, so the second evaluation walks only that
+  // list, in the same order (the same sums, bit for bit).
+  enum class Pass { RecordNeighbours, ReuseNeighbours };
+
+  template <Pass P>
   void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
     if (cfg_.kernel == KernelKind::WendlandC2) {
-      dispatchDelta<WendlandC2<D>>(r, v, rho, m);
+      dispatchDelta<WendlandC2<D>, P>(r, v, rho, m);
     } else {
-      dispatchDelta<CubicSpline<D>>(r, v, rho, m);
+      dispatchDelta<CubicSpline<D>, P>(r, v, rho, m);
     }
   }
-  template <class K>
+  template <class K, Pass P>
   void dispatchDelta(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
     if (cfg_.deltaSph) {
-      interact<K, true>(r, v, rho, m);
+      interact<K, true, P>(r, v, rho, m);
     } else {
-      interact<K, false>(r, v, rho, m);
+      interact<K, false, P>(r, v, rho, m);
     }
   }
 
-  template <class K, bool Delta>
+  template <class K, bool Delta, Pass P>
   void interact(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
     const PhysicsParams<D> p = cfg_.physics;
     const K kernel = K::make(p.h);
     const float support2 = 4.f * p.h * p.h;
+    const float listRadius = 2.f * p.h * (1.f + kNeighbourSkin);
+    const float listRadius2 = listRadius * listRadius;
     const long n = long(r.size());
     long densityFault = n;
+    if (P == Pass::RecordNeighbours) {
+      listOwner_.resize(size_t(n));
+      listStart_.resize(size_t(n));
+      listCount_.resize(size_t(n));
+      threadLists_.resize(size_t(threads_));
+    }
 #pragma omp parallel num_threads(threads_)
     {
+      std::vector<unsigned>& myList = threadLists_[size_t(omp_get_thread_num())];
+      if (P == Pass::RecordNeighbours) myList.clear();
 #pragma omp for schedule(static) reduction(min : densityFault)
       for (long i = 0; i < n; ++i) {
         pTerm_[i] = pressureTerm(rho[i], p.rho0, p.B);
@@ -169,12 +186,9 @@ class CpuBackend final : public Backend<D> {
         Rates<D> out = zeroRates<D>();
         unsigned count = 0;
         const bool fluidI = type_[i] == kParticleFluid;
-        forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
-          const Vec<D> rij = ri - r[j];
-          const float r2 = dot(rij, rij);
-          if (r2 >= support2 || long(j) == i) return;
+        auto pair = [&](unsigned j, const Vec<D>& rij, float r2) {
+          if (r2 >= support2) return;
           const bool fluidJ = type_[j] == kParticleFluid;
-          if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
           ++count;
           const float F = kernel.F(std::sqrt(r2));
           const Vec<D> vij = vi - v[j];
@@ -184,7 +198,27 @@ class CpuBackend final : public Backend<D> {
           }
           addFluidPair(p, rij, r2, F, vij, rhoI, rho[j], pTerm_[i], pTerm_[j], out);
           if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rho[j]);
-        });
+        };
+        if (P == Pass::RecordNeighbours) {
+          listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
+          listStart_[size_t(i)] = unsigned(myList.size());
+          forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
+            const Vec<D> rij = ri - r[j];
+            const float r2 = dot(rij, rij);
+            if (r2 >= listRadius2 || long(j) == i) return;
+            if (!fluidI && type_[j] != kParticleFluid) return;  // boundary particles do not interact with each other
+            myList.push_back(j);
+            pair(j, rij, r2);
+          });
+          listCount_[size_t(i)] = unsigned(myList.size()) - listStart_[size_t(i)];
+        } else {
+          const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
+          for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) {
+            const unsigned j = list[k];
+            const Vec<D> rij = ri - r[j];
+            pair(j, rij, dot(rij, rij));
+          }
+        }
         interactions_[i] = count;
         drho_[i] = out.drho;
         if (fluidI) {
@@ -217,6 +251,10 @@ class CpuBackend final : public Backend<D> {
   std::vector<uint16_t> part_;
   std::vector<unsigned> id_, interactions_;
   CellList<D> cells_;
+  // Each particle's recorded neighbours: a range of the list of the thread that recorded it.
+  std::vector<std::vector<unsigned>> threadLists_;
+  std::vector<uint16_t> listOwner_;
+  std::vector<unsigned> listStart_, listCount_;
 };
 
 }  // namespace
