@@ -34,9 +34,9 @@ GPU_DP = {"dam_break": "0.01,0.005,0.0025,0.00125", "flume": "0.2,0.15,0.1,0.05,
 # An option run whose error differs from its baseline by less than this (relative to the
 # baseline's error, or absolutely) is not told apart from it: one run per point, no repeats,
 # and the dam-break front moves in steps of a particle (dp / a = 0.02 at dp 0.005).
-# Where the resolution sweep itself is not monotonic, its spread is how much this measure
-# scatters from one run to the next (sweep_noise): option effects smaller than that are not
-# told apart either.
+# Where the resolution sweep or the CFL runs (a smaller step should not change the physics)
+# are not monotonic, their spread is how much this measure scatters from one run to the next
+# (noise): option effects smaller than that are not told apart either.
 SAME_RELATIVE, SAME_ABSOLUTE = 0.15, 0.003
 
 
@@ -166,8 +166,10 @@ def option_effects(rows):
         if not math.isfinite(r["error"]):
             out.append(f"| {r['case']} | {r['dp']:g} | {label(r)} | NaN | {b['error']:.4f} | – | – | – | did not run to the end |")
             continue
-        verdict = ("not told apart" if not told_apart(r["error"], b["error"], sweep_noise(rows, r["case"]))
+        scatter = noise(rows, r["case"])
+        verdict = ("not told apart" if not told_apart(r["error"], b["error"], scatter)
                    else "more accurate" if r["error"] < b["error"] else "less accurate")
+        verdict += f" ({abs(r['error'] - b['error']) / band(b['error'], scatter):.2f} of the band)"
         out.append(f"| {r['case']} | {r['dp']:g} | {label(r)} | {r['error']:.4f} | {b['error']:.4f} | "
                    f"{r['error'] / b['error']:.2f} | {r['wall_s'] / b['wall_s']:.2f} | {r['cpu_s'] / b['cpu_s']:.2f} | {verdict} |")
     return out
@@ -183,15 +185,26 @@ FAMILIES = {
 }
 
 
-def sweep_noise(rows, case):
-    """The spread of the sweep's errors when they do not fall steadily as dp shrinks, else 0."""
-    errs = [r["error"] for r in sweep(rows, case)]
-    steady = all(b < a for a, b in zip(errs, errs[1:]))
+def spread_if_unsteady(errs):
+    """max - min of errors ordered by a parameter when they neither only fall nor only rise, else 0."""
+    steps = [b - a for a, b in zip(errs, errs[1:])]
+    steady = all(d < 0 for d in steps) or all(d > 0 for d in steps)
     return 0.0 if steady or not errs else max(errs) - min(errs)
 
 
-def told_apart(error, reference, noise):
-    return abs(error - reference) >= max(SAME_RELATIVE * reference, SAME_ABSOLUTE, noise)
+def noise(rows, case):
+    """The larger scatter of the resolution sweep (by dp) and of the CFL runs (by CFL)."""
+    cfl = [(float(v.split(" ")[0]), r["error"]) for v, r in candidates(rows, case, *FAMILIES["CFL"]) if math.isfinite(r["error"])]
+    return max(spread_if_unsteady([r["error"] for r in sweep(rows, case)]), spread_if_unsteady([e for _, e in sorted(cfl)]))
+
+
+def band(reference, scatter):
+    return max(SAME_RELATIVE * reference, SAME_ABSOLUTE, scatter)
+
+
+def told_apart(error, reference, scatter):
+    """Strictly outside the band: the two runs that span the scatter are not told apart."""
+    return abs(error - reference) > band(reference, scatter)
 
 
 def candidates(rows, case, key, pattern):
@@ -206,14 +219,14 @@ def candidates(rows, case, key, pattern):
     return found + [(r["option"].split("=")[1], r) for r in runs]
 
 
-def choose(cands, noise):
+def choose(cands, scatter):
     """The cheapest setting (CPU s) whose error is not told apart from the best; None if none ran."""
     ran = [(v, r) for v, r in cands if math.isfinite(r["error"])]
     if not ran:
         return None, []
     best = min(r["error"] for _, r in ran)
-    band = [(v, r) for v, r in ran if not told_apart(r["error"], best, noise)]
-    return min(band, key=lambda c: c[1]["cpu_s"])[0], band
+    within = [(v, r) for v, r in ran if not told_apart(r["error"], best, scatter)]
+    return min(within, key=lambda c: c[1]["cpu_s"])[0], within
 
 
 def recommendations(rows):
@@ -224,12 +237,12 @@ def recommendations(rows):
             cands = candidates(rows, case, key, pattern)
             if not cands:
                 continue
-            pick, band = choose(cands, sweep_noise(rows, case))
-            bands.append({v.replace(" (scene)", "") for v, _ in band})
+            pick, within = choose(cands, noise(rows, case))
+            bands.append({v.replace(" (scene)", "") for v, _ in within})
             listed = ", ".join(f"{v} {r['error']:.3f}/{r['cpu_s']:.3g} s" if math.isfinite(r["error"]) else f"{v} NaN"
                                for v, r in cands)
-            verdict = ("the data do not discriminate" if len(band) == sum(math.isfinite(r["error"]) for _, r in cands)
-                       else f"{len(band)} of {len(cands)} within the band of the best")
+            verdict = ("the data do not discriminate" if len(within) == sum(math.isfinite(r["error"]) for _, r in cands)
+                       else f"{len(within)} of {len(cands)} within the band of the best")
             parts.append(f"{case} (dp {cands[0][1]['dp']:g}; error/CPU s: {listed}): {verdict}; cheapest within it **{pick}**")
         if parts:
             both = sorted(set.intersection(*bands)) if bands else []
@@ -278,9 +291,10 @@ def main():
            "go to zero with dp; its order says how fast the model approaches its own limit, not a truncation order.",
            "", "## Options against the baseline at the same dp", "",
            f"Verdict 'not told apart': the error moved by less than {SAME_RELATIVE:.0%} of the baseline's or "
-           f"{SAME_ABSOLUTE}, within what one unrepeated run can tell, or by less than the spread of the case's "
-           "resolution sweep where that sweep is not monotonic ("
-           + ", ".join(f"{c}: {sweep_noise(rows, c):.4f}" for c in CASES) + ").", ""]
+           f"{SAME_ABSOLUTE}, within what one unrepeated run can tell, or by less than the scatter of the case's "
+           "own runs: the spread of its resolution sweep or of its CFL runs where those are not monotonic "
+           "(a smaller time step should not move the error either way) — "
+           + ", ".join(f"{c}: {noise(rows, c):.4f}" for c in CASES) + ".", ""]
     md += option_effects(rows)
     md += ["", "## What the options say about the defaults", "",
            "Per family and case: every setting's error and CPU time, whether the errors are told apart, and the "
