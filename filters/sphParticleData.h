@@ -32,6 +32,21 @@ struct ParticleSettings
   double spacing = 0.0;    // particle spacing dp (m)
 };
 
+// The settings every filter has as properties (array names, fluid type, SPH constants), read
+// through its getters; a filter with more (pressure, part, spacing) sets those on top.
+template <class Filter>
+ParticleSettings CommonSettings(Filter* filter)
+{
+  ParticleSettings s;
+  s.densityArray = filter->GetDensityArrayName() ? filter->GetDensityArrayName() : "";
+  s.typeArray = filter->GetTypeArrayName() ? filter->GetTypeArrayName() : "";
+  s.fluidType = filter->GetFluidType();
+  s.h = filter->GetSmoothingLength();
+  s.mass = filter->GetParticleMass();
+  s.kernel = filter->GetKernel();
+  return s;
+}
+
 class ParticleData
 {
 public:

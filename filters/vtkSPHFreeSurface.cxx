@@ -73,13 +73,7 @@ int vtkSPHFreeSurface::RequestData(
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkImageData* gridOut = vtkImageData::GetData(outputVector, 1);
 
-  sphvtk::ParticleSettings s;
-  s.densityArray = this->DensityArrayName ? this->DensityArrayName : "";
-  s.typeArray = this->TypeArrayName ? this->TypeArrayName : "";
-  s.fluidType = this->FluidType;
-  s.h = this->SmoothingLength;
-  s.mass = this->ParticleMass;
-  s.kernel = this->Kernel;
+  const sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
   sphvtk::ParticleData p;
   std::string error;
   if (!p.Load(input, s, false, false, error))

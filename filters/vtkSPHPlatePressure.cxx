@@ -130,15 +130,9 @@ int vtkSPHPlatePressure::RequestData(
   vtkTable* profiles = vtkTable::GetData(outputVector, 1);
   vtkTable* forces = vtkTable::GetData(outputVector, 2);
 
-  sphvtk::ParticleSettings s;
-  s.densityArray = this->DensityArrayName ? this->DensityArrayName : "";
+  sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
   s.pressureArray = this->PressureArrayName ? this->PressureArrayName : "";
-  s.typeArray = this->TypeArrayName ? this->TypeArrayName : "";
   s.partArray = this->PartArrayName ? this->PartArrayName : "";
-  s.fluidType = this->FluidType;
-  s.h = this->SmoothingLength;
-  s.mass = this->ParticleMass;
-  s.kernel = this->Kernel;
   s.spacing = this->ParticleSpacing;
   sphvtk::ParticleData p;
   std::string error;

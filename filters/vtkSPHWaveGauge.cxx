@@ -153,13 +153,7 @@ int vtkSPHWaveGauge::RequestData(
     return 1;
   }
 
-  sphvtk::ParticleSettings s;
-  s.densityArray = this->DensityArrayName ? this->DensityArrayName : "";
-  s.typeArray = this->TypeArrayName ? this->TypeArrayName : "";
-  s.fluidType = this->FluidType;
-  s.h = this->SmoothingLength;
-  s.mass = this->ParticleMass;
-  s.kernel = this->Kernel;
+  const sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
   sphvtk::ParticleData p;
   std::string error;
   if (!p.Load(input, s, false, false, error))
