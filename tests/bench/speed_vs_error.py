@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCENES = os.path.join(HERE, "..", "..", "states", "scenes")
+SCENES = os.path.normpath(os.path.join(HERE, "..", "..", "states", "scenes"))
 CASES = {
     "dam_break": "dam break front vs Martin & Moyce (mean |ΔZ|/Z, T + 0.175)",
     "flume": "flume wave height at L1 vs the target H = 1.5 m (|H − H_target|/H_target)",
@@ -229,26 +229,48 @@ def choose(cands, scatter):
     return min(within, key=lambda c: c[1]["cpu_s"])[0], within
 
 
+def narrowly_out(cands, within, scatter):
+    """Settings outside the band of the best by less than a quarter of the band: a knife edge."""
+    ran = [(v, r) for v, r in cands if math.isfinite(r["error"])]
+    best = min(r["error"] for _, r in within)
+    return [f"{v} ({abs(r['error'] - best) / band(best, scatter):.2f}× the band)" for v, r in ran
+            if (v, r) not in within and abs(r["error"] - best) < 1.25 * band(best, scatter)]
+
+
 def recommendations(rows):
-    out = []
+    """Per family: a bullet with each case's evidence, and a sentence for the defaults paragraph."""
+    bullets, sentences = [], []
     for family, (key, pattern) in FAMILIES.items():
-        parts, bands = [], []
+        parts, bands, scene, picks, narrow, undecided = [], [], [], [], [], True
         for case in CASES:
             cands = candidates(rows, case, key, pattern)
             if not cands:
                 continue
             pick, within = choose(cands, noise(rows, case))
+            narrow += narrowly_out(cands, within, noise(rows, case))
             bands.append({v.replace(" (scene)", "") for v, _ in within})
+            scene += [v.replace(" (scene)", "") for v, _ in cands if v.endswith("(scene)")]
+            picks.append(f"{pick.replace(' (scene)', '')} ({case})")
+            all_within = len(within) == sum(math.isfinite(r["error"]) for _, r in cands)
+            undecided = undecided and all_within
             listed = ", ".join(f"{v} {r['error']:.3f}/{r['cpu_s']:.3g} s" if math.isfinite(r["error"]) else f"{v} NaN"
                                for v, r in cands)
-            verdict = ("the data do not discriminate" if len(within) == sum(math.isfinite(r["error"]) for _, r in cands)
-                       else f"{len(within)} of {len(cands)} within the band of the best")
+            verdict = "the data do not discriminate" if all_within else f"{len(within)} of {len(cands)} within the band of the best"
             parts.append(f"{case} (dp {cands[0][1]['dp']:g}; error/CPU s: {listed}): {verdict}; cheapest within it **{pick}**")
-        if parts:
-            both = sorted(set.intersection(*bands)) if bands else []
-            out.append(f"- **{family}**: " + "; ".join(parts) + ". Within the band in every case: "
+        if not parts:
+            continue
+        both = sorted(set.intersection(*bands))
+        bullets.append(f"- **{family}**: " + "; ".join(parts) + ". Within the band in every case: "
                        + (", ".join(both) if both else "none (the cases disagree)") + ".")
-    return out
+        if undecided:
+            sentences.append(f"{family}: the data do not discriminate; the scenes' {'/'.join(scene)} stands, "
+                             f"or the cheapest, {', '.join(picks)}")
+        elif both:
+            sentences.append(f"{family}: {' or '.join(both)} (within the band of the best in every case"
+                             + (f"; narrowly: {', '.join(narrow)} just outside it" if narrow else "") + ")")
+        else:
+            sentences.append(f"{family}: the cases disagree ({', '.join(picks)} best-for-cost), no default from these data")
+    return bullets, sentences
 
 
 def contention(rows):
@@ -287,8 +309,9 @@ def main():
           + contention(rows), "",
           f"![error against wall time]({os.path.basename(png)})", "", "## Observed convergence", ""]
     md += order_lines(rows)
-    md += ["", "The dam-break error is against an experiment (gate, surface tension, the shift of T), so it need not "
-           "go to zero with dp; its order says how fast the model approaches its own limit, not a truncation order.",
+    md += ["", "The dam-break error is against an experiment (the gate, the bed, the shift of T), so it need not fall "
+           "with dp: a negative order says the finer runs move away from the experiment (SPH fronts usually run ahead "
+           "of it, VALIDATION §2; the sign is not recorded here), not that the scheme diverges.",
            "", "## Options against the baseline at the same dp", "",
            f"Verdict 'not told apart': the error moved by less than {SAME_RELATIVE:.0%} of the baseline's or "
            f"{SAME_ABSOLUTE}, within what one unrepeated run can tell, or by less than the scatter of the case's "
@@ -301,7 +324,9 @@ def main():
            "cheapest setting whose error is within the band of the best one (the rule above). 'The data do not "
            "discriminate' means every setting that ran is in that band: the choice is then one of cost or "
            "robustness, not accuracy.", ""]
-    md += recommendations(rows)
+    bullets, sentences = recommendations(rows)
+    md += bullets + ["", "**Defaults from these data.** " + "; ".join(sentences) + ". Only cases whose errors "
+                     "differ by more than their scatter say anything; each option is one run per case, at one dp."]
     md += ["", "## Every point", ""] + table(rows)
     with open(os.path.join(args.out, "speed_vs_error.md"), "w") as f:
         f.write("\n".join(md) + "\n")
