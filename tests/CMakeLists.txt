@@ -19,7 +19,7 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
 foreach(suite Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
-              PlatesDamBreak WallImpact LongSloshing SloshingPeriod)
+              PlatesDamBreak NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
 endforeach()
 

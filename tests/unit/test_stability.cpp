@@ -1,5 +1,5 @@
 // Issue 6's hard cases at a CI-friendly resolution: a dam break through a screen of thin
-// plates, a high-speed impact on a vertical wall, and a standing wave for 100 periods; and
+// plates, a wave near the breaking limit on plate rows, a high-speed impact on a vertical wall, and a standing wave for 100 periods; and
 // the standing wave's period converging to linear theory as dp shrinks.
 #include <gtest/gtest.h>
 
@@ -9,6 +9,8 @@
 
 #include "sphflume/gauges.hpp"
 #include "sphflume/simulation.hpp"
+#include "sphflume/wave_analysis.hpp"
+#include "sphflume/wave_theory.hpp"
 
 namespace {
 
@@ -38,6 +40,65 @@ long fluidOutsideTank(const ParticleSet<2>& ps, double length) {
 }
 
 // ---------------------------------------------------------------------------------------
+// Follows every fluid particle past the plate rows of a breakwater: seen inside a plate, or
+// changing sides of a row through a plate, through a gap, or over the top. Looked at often
+// enough (no particle moves half a plate thickness between two looks), a particle that went
+// through a plate is always seen inside it, and a side change is seen at the row.
+class PlateWatch {
+ public:
+  PlateWatch(const Breakwater& bw, const ParticleSet<2>& start) : bw_(bw) {
+    for (size_t r = 0; r < bw.rows.size(); ++r) side_.emplace_back(start.size(), -1);
+    zBefore_.resize(start.size());
+    for (size_t i = 0; i < start.size(); ++i) zBefore_[i] = start.pos[i][1];
+  }
+  void look(const ParticleSet<2>& ps) {
+    const double half = 0.5 * bw_.thickness;
+    for (size_t i = 0; i < ps.size(); ++i) {
+      if (ps.type[i] != kParticleFluid) continue;
+      const double x = ps.pos[i][0], z = ps.pos[i][1];
+      for (size_t r = 0; r < bw_.rows.size(); ++r) {
+        const double xRow = bw_.rows[r];
+        if (std::fabs(x - xRow) < half && inPlateBand(z)) ++insidePlates;
+        const int s = x < xRow ? -1 : 1;
+        if (s == side_[r][i]) continue;
+        const double zCross = 0.5 * (z + zBefore_[i]);
+        if (inPlateBand(zCross)) {
+          ++throughPlates;
+        } else if (zCross > bw_.zTop) {
+          ++overTheTop;
+        } else {
+          ++throughGaps;
+        }
+        side_[r][i] = s;
+      }
+      zBefore_[i] = float(z);
+    }
+  }
+  long downstreamOfLastRow() const {
+    return std::count(side_.back().begin(), side_.back().end(), 1);
+  }
+  long insidePlates = 0, throughPlates = 0, throughGaps = 0, overTheTop = 0;
+
+ private:
+  bool inPlateBand(double z) const {
+    for (double zb = bw_.zBottom; zb + bw_.plateHeight <= bw_.zTop + 1e-9; zb += bw_.plateHeight + bw_.gap)
+      if (z >= zb && z <= zb + bw_.plateHeight) return true;
+    return false;
+  }
+  const Breakwater& bw_;
+  std::vector<std::vector<int>> side_;  // per row, per particle: -1 upstream, +1 downstream
+  std::vector<float> zBefore_;
+};
+
+// Runs a scene to its end, letting a PlateWatch look every interval.
+void runWatched(Simulation& sim, PlateWatch& watch, double interval) {
+  const double end = sim.scene().run.endTime;
+  for (double t = interval; t < end + 0.5 * interval; t += interval) {
+    sim.advanceTo(std::min(t, end));
+    watch.look(sim.particles());
+  }
+}
+
 // A dam break (Martin & Moyce's column) through a screen of 0.02 m plates with 0.03 m gaps
 // (2 dp and 3 dp, the thinnest plate and narrowest gap the scene reader accepts) up to
 // z = 1 m, twice the column, so that the splash the screen throws up stays in front of it.
@@ -45,46 +106,12 @@ class PlatesDamBreak : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     const Scene sc = sceneWith(SPHFLUME_SCENES "/dam_break_plates.json");
-    const Breakwater& bw = sc.breakwaters.at(0);
-    const double xRow = bw.rows.at(0), half = 0.5 * bw.thickness;
-    auto inPlateBand = [&](double z) {
-      for (double zb = bw.zBottom; zb + bw.plateHeight <= bw.zTop + 1e-9; zb += bw.plateHeight + bw.gap)
-        if (z >= zb && z <= zb + bw.plateHeight) return true;
-      return false;
-    };
     Simulation sim(sc, BackendChoice{"cpu", 0});
-    // Between two checks no particle moves more than half a plate thickness (Ritter's
-    // front speed 2 sqrt(g 2a) bounds every speed of a dam break), so a particle that went
-    // through a plate is seen inside it, and a side change is seen at the row.
-    const double ritter = 2.0 * std::sqrt(kG * 0.5);
-    const double interval = 0.9 * half / ritter;
-    const ParticleSet<2>& start = sim.particles();
-    std::vector<int> side(start.size(), -1);
-    std::vector<float> zBefore(start.size());
-    for (size_t i = 0; i < start.size(); ++i) zBefore[i] = start.pos[i][1];
-    for (double t = interval; t < sc.run.endTime + 0.5 * interval; t += interval) {
-      sim.advanceTo(std::min(t, sc.run.endTime));
-      const ParticleSet<2>& ps = sim.particles();
-      for (size_t i = 0; i < ps.size(); ++i) {
-        if (ps.type[i] != kParticleFluid) continue;
-        const double x = ps.pos[i][0], z = ps.pos[i][1];
-        if (std::fabs(x - xRow) < half && inPlateBand(z)) ++insidePlates_;
-        const int s = x < xRow ? -1 : 1;
-        if (s != side[i]) {
-          const double zCross = 0.5 * (z + zBefore[i]);
-          if (inPlateBand(zCross)) {
-            ++throughPlates_;
-          } else if (zCross > bw.zTop) {
-            ++overTheTop_;
-          } else {
-            ++throughGaps_;
-          }
-          side[i] = s;
-        }
-        zBefore[i] = float(z);
-      }
-    }
-    for (int s : side) downstream_ += s > 0 ? 1 : 0;
+    PlateWatch watch(sc.breakwaters.at(0), sim.particles());
+    // Ritter's front speed 2 sqrt(g 2a) bounds every speed of a dam break.
+    runWatched(sim, watch, 0.9 * 0.5 * sc.breakwaters[0].thickness / (2.0 * std::sqrt(kG * 0.5)));
+    insidePlates_ = watch.insidePlates, throughPlates_ = watch.throughPlates, throughGaps_ = watch.throughGaps;
+    overTheTop_ = watch.overTheTop, downstream_ = watch.downstreamOfLastRow();
     fluid_ = long(sim.fluidCount());
     massExact_ = sim.fluidMass() == sim.initialFluidMass();
     outside_ = fluidOutsideTank(sim.particles(), 1.61);
@@ -114,6 +141,29 @@ TEST_F(PlatesDamBreak, TheWaterGoesThroughTheGaps) {
   EXPECT_GT(throughGaps_, fluid_ / 10);
   EXPECT_GT(downstream_, fluid_ / 10);
   EXPECT_EQ(overTheTop_, 0);
+}
+
+// ---------------------------------------------------------------------------------------
+// A wave at 92 % of Miche's breaking limit (H = 2.8 m, T = 4 s, d = 6 m) on two rows of
+// variant B's plates, at dp = 0.2 m (states/scenes/breakwater_near_breaking.json).
+TEST(NearBreakingWaveOnPlates, RunsThroughWithMassExactAndNoFluidThroughAPlate) {
+  const Scene sc = sceneWith(SPHFLUME_SCENES "/breakwater_near_breaking.json");
+  const PistonWave& wave = *sc.solids.at(1).motion->wave;
+  ASSERT_GT(wave.wave.height, 0.9 * micheLimitHeight(wave.wave)) << "the case must be near breaking";
+  Simulation sim(sc, BackendChoice{"cpu", 0});
+  PlateWatch watch(sc.breakwaters.at(0), sim.particles());
+  // Orbital speeds are at most about pi H / T = 2.2 m/s; splashes at the plates stay under
+  // twice the wave celerity, 2 L / T = 11 m/s.
+  ASSERT_NO_THROW(runWatched(sim, watch, 0.9 * 0.5 * sc.breakwaters[0].thickness / 11.0));
+  const WaveStatistics s = waveStatistics(sim.samples().column(0), sim.samples().column("input"), 10.0, sc.run.endTime);
+  std::printf("H at the input gauge %.2f m (Miche limit %.2f m); crossings: %ld through gaps, %ld over the top, "
+              "%ld through plates; %ld particle-looks inside a plate\n",
+              s.meanHeight, micheLimitHeight(wave.wave), watch.throughGaps, watch.overTheTop, watch.throughPlates,
+              watch.insidePlates);
+  EXPECT_EQ(watch.throughPlates, 0);
+  EXPECT_EQ(watch.insidePlates, 0);
+  EXPECT_GT(watch.throughGaps, 0) << "the wave must drive water through the gaps";
+  EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
 }
 
 // ---------------------------------------------------------------------------------------
