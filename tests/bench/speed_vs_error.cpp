@@ -45,7 +45,7 @@ struct Case {
   Measure measure;
 };
 
-// VALIDATION §2; the column is a wide and 2a high, as in states/scenes/dam_break.json.
+// VALIDATION §2; the column is a = 0.25 m wide and 2a high, as in states/scenes/dam_break.json.
 double damBreakFrontError(Simulation& sim) {
   const double a = 0.25, g = 9.81;
   const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
@@ -64,7 +64,7 @@ double damBreakFrontError(Simulation& sim) {
 // the group's travel, before the absorber's reflection returns.
 double flumeHeightError(Simulation& sim) {
   sim.advanceTo(sim.scene().run.endTime);
-  const double target = sim.scene().solids[1].motion->wave->wave.height;
+  const double target = sim.scene().solids[1].motion->wave->wave.height;  // the piston of flume_short.json
   const SampleTable& t = sim.samples();
   const WaveStatistics s = waveStatistics(t.column(0), t.column("L1"), 18.0, 28.0);
   return s.waves >= 2 ? std::fabs(s.meanHeight - target) / target : kNaN;
