@@ -108,7 +108,10 @@ def label(r):
 
 
 def plot(rows, path):
+    """Writes the plot; False when no run of the resolution sweeps has an error to plot."""
     cases = [c for c in CASES if sweep(rows, c)]
+    if not cases:
+        return False
     fig, axes = plt.subplots(1, len(cases), figsize=(6.5 * len(cases), 5.5), squeeze=False)
     markers = "os^vD<>pP*Xh"
     for ax, case in zip(axes[0], cases):
@@ -128,6 +131,7 @@ def plot(rows, path):
         ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+    return True
 
 
 def table(rows):
@@ -247,6 +251,9 @@ def recommendations(rows):
             if not cands:
                 continue
             pick, within = choose(cands, noise(rows, case))
+            if pick is None:
+                parts.append(f"{case}: no setting ran to the end")
+                continue
             narrow += narrowly_out(cands, within, noise(rows, case))
             bands.append({v.replace(" (scene)", "") for v, _ in within})
             scene += [v.replace(" (scene)", "") for v, _ in cands if v.endswith("(scene)")]
@@ -258,6 +265,10 @@ def recommendations(rows):
             verdict = "the data do not discriminate" if all_within else f"{len(within)} of {len(cands)} within the band of the best"
             parts.append(f"{case} (dp {cands[0][1]['dp']:g}; error/CPU s: {listed}): {verdict}; cheapest within it **{pick}**")
         if not parts:
+            continue
+        if not bands:
+            bullets.append(f"- **{family}**: " + "; ".join(parts) + ".")
+            sentences.append(f"{family}: no run to judge by")
             continue
         both = sorted(set.intersection(*bands))
         bullets.append(f"- **{family}**: " + "; ".join(parts) + ". Within the band in every case: "
@@ -298,7 +309,7 @@ def main():
         run_sweep(args, csv_path)
     rows = read_rows(csv_path)
     png = os.path.join(args.out, "speed_vs_error.png")
-    plot(rows, png)
+    plotted = plot(rows, png)
     backends = sorted({r["backend"] for r in rows if r["backend"]})
     md = ["# Speed against error (issue 6)", "",
           f"From `{os.path.basename(csv_path)}` (backend {', '.join(backends)}; report written on {cpu_model()}). "
@@ -307,7 +318,8 @@ def main():
           "Particle-steps/s counts all particles, fluid and boundary (VALIDATION §6); wall s is the time spent "
           "advancing the run, CPU s the process CPU time of the run including the error's evaluation. "
           + contention(rows), "",
-          f"![error against wall time]({os.path.basename(png)})", "", "## Observed convergence", ""]
+          f"![error against wall time]({os.path.basename(png)})" if plotted else "(no sweep point ran to the end: no plot)",
+          "", "## Observed convergence", ""]
     md += order_lines(rows)
     md += ["", "The dam-break error is against an experiment (the gate, the bed, the shift of T), so it need not fall "
            "with dp: a negative order says the finer runs move away from the experiment (SPH fronts usually run ahead "
