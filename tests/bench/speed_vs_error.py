@@ -107,6 +107,10 @@ def label(r):
     return r["option"].replace("physics.", "").replace(" (unstable)", " unstable")
 
 
+def backends(rows):
+    return ", ".join(sorted({r["backend"] for r in rows if r["backend"]}))
+
+
 def plot(rows, path):
     """Writes the plot; False when no run of the resolution sweeps has an error to plot."""
     cases = [c for c in CASES if sweep(rows, c)]
@@ -124,7 +128,7 @@ def plot(rows, path):
             ax.plot(r["wall_s"], r["error"], m, linestyle="none", label=f"{label(r)} (dp {r['dp']:g})")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("wall time, s (one thread)")
+        ax.set_xlabel(f"wall time, s ({backends(rows)})")
         ax.set_ylabel("relative error")
         ax.set_title(title, fontsize=9)
         ax.grid(True, which="both", alpha=0.3)
@@ -310,9 +314,8 @@ def main():
     rows = read_rows(csv_path)
     png = os.path.join(args.out, "speed_vs_error.png")
     plotted = plot(rows, png)
-    backends = sorted({r["backend"] for r in rows if r["backend"]})
     md = ["# Speed against error (issue 6)", "",
-          f"From `{os.path.basename(csv_path)}` (backend {', '.join(backends)}; report written on {cpu_model()}). "
+          f"From `{os.path.basename(csv_path)}` (backend {backends(rows)}; report written on {cpu_model()}). "
           "Errors: "
           + "; ".join(f"**{c}**: {t}" for c, t in CASES.items()) + ". "
           "Particle-steps/s counts all particles, fluid and boundary (VALIDATION §6); wall s is the time spent "
