@@ -241,10 +241,12 @@ class LongSloshing : public ::testing::Test {
   static void SetUpTestSuite() {
     scene_ = new Scene(sceneWith(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json",
                                  {"dp=0.025", "physics.c0_coefficient=10", "run.end_time=" + std::to_string(100 * linearPeriod()),
-                                  "run.gauge_interval=0.01",
-                                  R"(probes=[{"name": "bed", "point": [0.5, 0.05]}])"}));
+                                  "run.gauge_interval=0.01"}));
     sim_ = new Simulation(*scene_, BackendChoice{"cpu", 0});
+    sim_->advanceTo(10 * linearPeriod());
+    noiseEarly_ = particlePressureNoise(*sim_);
     sim_->advanceTo(scene_->run.endTime);
+    noiseLate_ = particlePressureNoise(*sim_);
   }
   static void TearDownTestSuite() {
     delete sim_;
@@ -259,25 +261,35 @@ class LongSloshing : public ::testing::Test {
       if (t[k] >= from * linearPeriod() && t[k] < to * linearPeriod()) s += v[k], ++n;
     return s / n;
   }
-  // RMS of the bed pressure about its 0.1 s running mean over [from, to) periods: the
-  // acoustic noise (the sloshing itself varies over 1.18 s and is removed).
-  static double pressureNoise(double from, double to) {
-    const std::vector<double> t = sim_->samples().column(0), p = sim_->samples().column("bed");
-    const int half = 5;  // samples either side: 0.05 s at the 0.01 s gauge interval
+  // RMS, over the fluid particles at least 2h from the walls, the bed and the wavy surface,
+  // of each particle's pressure about the kernel average of its neighbourhood (what a probe
+  // there reads): SPH's particle-scale pressure noise.
+  static double particlePressureNoise(Simulation& sim) {
+    const ParticleSet<2>& ps = sim.particles();
+    const std::vector<float> p = sim.pressures();
+    std::vector<uint8_t> fluid(ps.size());
+    for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
+    const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1,
+                            float(sim.constants().mass)};
+    const double h = sim.constants().h;
+    const GaugeIndex index(view, sim.scene().physics.kernel, h);
     double s = 0.0;
     int n = 0;
-    for (size_t k = half; k + half < t.size(); ++k) {
-      if (t[k] < from * linearPeriod() || t[k] >= to * linearPeriod()) continue;
-      const double mean = std::accumulate(p.begin() + long(k) - half, p.begin() + long(k) + half + 1, 0.0) / (2 * half + 1);
-      s += (p[k] - mean) * (p[k] - mean), ++n;
+    for (size_t i = 0; i < ps.size(); ++i) {
+      const double x = ps.pos[i][0], z = ps.pos[i][1];
+      if (!fluid[i] || x < 2 * h || x > kSloshLength - 2 * h || z < 2 * h || z > kSloshDepth - 0.03 - 2 * h) continue;
+      const double d = p[i] - index.probePressure(x, z);
+      s += d * d, ++n;
     }
     return std::sqrt(s / n);
   }
   static Scene* scene_;
   static Simulation* sim_;
+  static double noiseEarly_, noiseLate_;
 };
 Scene* LongSloshing::scene_ = nullptr;
 Simulation* LongSloshing::sim_ = nullptr;
+double LongSloshing::noiseEarly_ = 0.0, LongSloshing::noiseLate_ = 0.0;
 
 TEST_F(LongSloshing, MassExactAndNothingThroughAWall) {
   EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
@@ -295,11 +307,11 @@ TEST_F(LongSloshing, MeanWaterLevelDoesNotDrift) {
 }
 
 TEST_F(LongSloshing, PressureNoiseDoesNotGrow) {
-  const double early = pressureNoise(5, 15), late = pressureNoise(90, 100);
-  std::printf("bed pressure noise: %.1f Pa over periods 5-15, %.1f Pa over 90-100 (rho g d = %.0f Pa)\n", early, late,
-              kRho0 * kG * kSloshDepth);
-  EXPECT_LE(late, 1.25 * early);
-  EXPECT_LT(late, 0.01 * kRho0 * kG * kSloshDepth);
+  const double rhoGD = kRho0 * kG * kSloshDepth;
+  std::printf("particle pressure noise: %.1f Pa after 10 periods, %.1f Pa after 100 (rho g d = %.0f Pa)\n", noiseEarly_,
+              noiseLate_, rhoGD);
+  EXPECT_LE(noiseLate_, 1.25 * noiseEarly_);
+  EXPECT_LT(noiseLate_, 0.01 * rhoGD);
 }
 
 // ---------------------------------------------------------------------------------------
