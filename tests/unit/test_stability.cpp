@@ -46,23 +46,29 @@ long fluidOutsideTank(const ParticleSet<2>& ps, double length) {
 // through a plate is always seen inside it, and a side change is seen at the row.
 class PlateWatch {
  public:
-  PlateWatch(const Breakwater& bw, const ParticleSet<2>& start) : bw_(bw) {
-    for (size_t r = 0; r < bw.rows.size(); ++r) side_.emplace_back(start.size(), -1);
+  PlateWatch(const Breakwater& bw, double dp, const ParticleSet<2>& start) : bw_(bw), dp_(dp) {
+    for (double row : bw.rows) {
+      side_.emplace_back(start.size());
+      for (size_t i = 0; i < start.size(); ++i)
+        side_.back()[i] = start.type[i] != kParticleFluid ? 0 : start.pos[i][0] < row ? -1 : 1;
+    }
     zBefore_.resize(start.size());
     for (size_t i = 0; i < start.size(); ++i) zBefore_[i] = start.pos[i][1];
   }
   void look(const ParticleSet<2>& ps) {
-    const double half = 0.5 * bw_.thickness;
+    // Inside: past the centres of a plate's outer particle layers (dp/2 in from its faces),
+    // not merely pressed into the half spacing in front of them.
+    const double core = 0.5 * bw_.thickness - 0.5 * dp_;
     for (size_t i = 0; i < ps.size(); ++i) {
       if (ps.type[i] != kParticleFluid) continue;
       const double x = ps.pos[i][0], z = ps.pos[i][1];
       for (size_t r = 0; r < bw_.rows.size(); ++r) {
         const double xRow = bw_.rows[r];
-        if (std::fabs(x - xRow) < half && inPlateBand(z)) ++insidePlates;
+        if (std::fabs(x - xRow) < core && inPlateBand(z, 0.5 * dp_)) ++insidePlates;
         const int s = x < xRow ? -1 : 1;
         if (s == side_[r][i]) continue;
         const double zCross = 0.5 * (z + zBefore_[i]);
-        if (inPlateBand(zCross)) {
+        if (inPlateBand(zCross, 0.0)) {
           ++throughPlates;
         } else if (zCross > bw_.zTop) {
           ++overTheTop;
@@ -80,13 +86,15 @@ class PlateWatch {
   long insidePlates = 0, throughPlates = 0, throughGaps = 0, overTheTop = 0;
 
  private:
-  bool inPlateBand(double z) const {
+  // Within a plate's z range, shrunk by inset at both ends.
+  bool inPlateBand(double z, double inset) const {
     for (double zb = bw_.zBottom; zb + bw_.plateHeight <= bw_.zTop + 1e-9; zb += bw_.plateHeight + bw_.gap)
-      if (z >= zb && z <= zb + bw_.plateHeight) return true;
+      if (z >= zb + inset && z <= zb + bw_.plateHeight - inset) return true;
     return false;
   }
   const Breakwater& bw_;
-  std::vector<std::vector<int>> side_;  // per row, per particle: -1 upstream, +1 downstream
+  double dp_;
+  std::vector<std::vector<int>> side_;  // per row, per particle: -1 upstream, +1 downstream, 0 solid
   std::vector<float> zBefore_;
 };
 
@@ -107,7 +115,7 @@ class PlatesDamBreak : public ::testing::Test {
   static void SetUpTestSuite() {
     const Scene sc = sceneWith(SPHFLUME_SCENES "/dam_break_plates.json");
     Simulation sim(sc, BackendChoice{"cpu", 0});
-    PlateWatch watch(sc.breakwaters.at(0), sim.particles());
+    PlateWatch watch(sc.breakwaters.at(0), sc.dp, sim.particles());
     // Ritter's front speed 2 sqrt(g 2a) bounds every speed of a dam break.
     runWatched(sim, watch, 0.9 * 0.5 * sc.breakwaters[0].thickness / (2.0 * std::sqrt(kG * 0.5)));
     insidePlates_ = watch.insidePlates, throughPlates_ = watch.throughPlates, throughGaps_ = watch.throughGaps;
@@ -151,7 +159,7 @@ TEST(NearBreakingWaveOnPlates, RunsThroughWithMassExactAndNoFluidThroughAPlate) 
   const PistonWave& wave = *sc.solids.at(1).motion->wave;
   ASSERT_GT(wave.wave.height, 0.9 * micheLimitHeight(wave.wave)) << "the case must be near breaking";
   Simulation sim(sc, BackendChoice{"cpu", 0});
-  PlateWatch watch(sc.breakwaters.at(0), sim.particles());
+  PlateWatch watch(sc.breakwaters.at(0), sc.dp, sim.particles());
   // Orbital speeds are at most about pi H / T = 2.2 m/s; splashes at the plates stay under
   // twice the wave celerity, 2 L / T = 11 m/s.
   ASSERT_NO_THROW(runWatched(sim, watch, 0.9 * 0.5 * sc.breakwaters[0].thickness / 11.0));
