@@ -13,7 +13,8 @@ add_library(sphflume_core STATIC
   src/wave_analysis.cpp
   src/sample_table.cpp
   src/frame_writer.cpp
-  src/simulation.cpp)
+  src/simulation.cpp
+  src/martin_moyce.cpp)
 target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(sphflume_core PUBLIC OpenMP::OpenMP_CXX PRIVATE nlohmann_json::nlohmann_json Eigen3::Eigen)
 set_target_properties(sphflume_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

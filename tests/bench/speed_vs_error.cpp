@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "sphflume/gauges.hpp"
+#include "sphflume/martin_moyce.hpp"
 #include "sphflume/simulation.hpp"
 #include "sphflume/wave_analysis.hpp"
 #include "sphflume/wave_theory.hpp"
@@ -46,19 +46,7 @@ struct Case {
 };
 
 // VALIDATION §2; the column is a = 0.25 m wide and 2a high, as in states/scenes/dam_break.json.
-double damBreakFrontError(Simulation& sim) {
-  const double a = 0.25, g = 9.81;
-  const double T[] = {0.41, 0.84, 1.19, 1.43, 1.63, 1.82, 1.97, 2.20, 2.32, 2.50, 2.64, 2.82, 2.96};
-  const double Z[] = {1.11, 1.23, 1.44, 1.67, 1.89, 2.11, 2.33, 2.56, 2.78, 3.00, 3.22, 3.44, 3.67};
-  // The experiment's gate took a finite time to lift: experiment time T is simulated T - shift.
-  const double shift = 0.175;
-  double sumRel = 0.0;
-  for (size_t k = 0; k < std::size(T); ++k) {
-    sim.advanceTo((T[k] - shift) * std::sqrt(a / (2 * g)));
-    sumRel += std::fabs(surgeFront(sim.particles(), sim.constants().h) / a - Z[k]) / Z[k];
-  }
-  return sumRel / std::size(T);
-}
+double damBreakFrontError(Simulation& sim) { return meanRelativeFrontError(martinMoyceComparison(sim, 0.25)); }
 
 // VALIDATION §3 at L1, in the window of tests/unit/test_wave_flume.cpp: after the ramp and
 // the group's travel, before the absorber's reflection returns.
