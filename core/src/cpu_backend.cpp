@@ -169,8 +169,13 @@ class CpuBackend final : public Backend<D> {
     }
 #pragma omp parallel num_threads(threads_)
     {
-      std::vector<unsigned>& myList = threadLists_[size_t(omp_get_thread_num())];
-      if (P == Pass::RecordNeighbours) myList.clear();
+      // The thread's list lives in a local vector while it grows: the list headers side by
+      // side in threadLists_ share a cache line, which two threads' push_backs would fight over.
+      std::vector<unsigned> myList;
+      if (P == Pass::RecordNeighbours) {
+        myList.swap(threadLists_[size_t(omp_get_thread_num())]);
+        myList.clear();
+      }
 #pragma omp for schedule(static) reduction(min : densityFault)
       for (long i = 0; i < n; ++i) {
         pTerm_[i] = pressureTerm(rho[i], p.rho0, p.B);
@@ -230,6 +235,7 @@ class CpuBackend final : public Backend<D> {
         }
         maxSpeed = std::max(maxSpeed, dot(vi, vi));
       }
+      if (P == Pass::RecordNeighbours) myList.swap(threadLists_[size_t(omp_get_thread_num())]);
 #pragma omp critical
       {
         m.maxAcc = std::max(m.maxAcc, std::sqrt(maxAcc));
