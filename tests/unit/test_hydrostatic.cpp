@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "particle_checks.hpp"
 #include "sphflume/simulation.hpp"
 
 namespace {
@@ -20,12 +21,8 @@ class Hydrostatic : public ::testing::Test {
     sim_ = new Simulation(*scene_, BackendChoice{"cpu", 0});
     for (int t = 1; t <= int(scene_->run.endTime); ++t) {
       sim_->advanceTo(t);
-      const ParticleSet<2>& ps = sim_->particles();
-      for (size_t i = 0; i < ps.size(); ++i) {
-        if (ps.type[i] != kParticleFluid) continue;
-        maxSpeed_ = std::max(maxSpeed_, std::sqrt(double(dot(ps.vel[i], ps.vel[i]))));
-        if (ps.pos[i][0] <= 0.f || ps.pos[i][0] >= 1.f || ps.pos[i][1] <= 0.f) ++throughWalls_;
-      }
+      maxSpeed_ = std::max(maxSpeed_, maxFluidSpeed(sim_->particles()));
+      throughWalls_ += fluidOutsideTank(sim_->particles(), 1.0);
     }
   }
   static void TearDownTestSuite() {

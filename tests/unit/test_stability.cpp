@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 
+#include "particle_checks.hpp"
 #include "sphflume/gauges.hpp"
 #include "sphflume/simulation.hpp"
 #include "sphflume/wave_analysis.hpp"
@@ -22,21 +23,6 @@ Scene sceneWith(const std::string& path, const std::vector<std::string>& sets = 
   std::vector<Override> o;
   for (const auto& s : sets) o.push_back(parseOverride(s));
   return readScene(path, o);
-}
-
-double maxFluidSpeed(const ParticleSet<2>& ps) {
-  double m = 0.0;
-  for (size_t i = 0; i < ps.size(); ++i)
-    if (ps.type[i] == kParticleFluid) m = std::max(m, std::sqrt(double(dot(ps.vel[i], ps.vel[i]))));
-  return m;
-}
-
-// Fluid particles outside the tank's inner box [0, L] x [0, inf).
-long fluidOutsideTank(const ParticleSet<2>& ps, double length) {
-  long n = 0;
-  for (size_t i = 0; i < ps.size(); ++i)
-    if (ps.type[i] == kParticleFluid && (ps.pos[i][0] <= 0.f || ps.pos[i][0] >= length || ps.pos[i][1] <= 0.f)) ++n;
-  return n;
 }
 
 // ---------------------------------------------------------------------------------------
