@@ -148,6 +148,7 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["wall_s"] = sim.wallSeconds();
   s["particle_steps_per_s"] = sim.wallSeconds() > 0 ? particleSteps / sim.wallSeconds() : 0.0;
   s["interactions_per_step"] = sim.interactionsPerStep();
+  s["sample_seconds"] = sim.sampleSeconds();
   s["mass_initial"] = sim.initialFluidMass();
   s["mass_final"] = sim.fluidMass();
   s["warnings"] = sim.scene().warnings;
@@ -228,7 +229,8 @@ int run(const Args& a, const sph::Scene& sc) {
   if (code != kOk) std::cerr << "sphflume: " << error << "\nsphflume: results up to the stop are in " << dir.string() << "\n";
   const double pps = sim->wallSeconds() > 0 ? double(sim->particleCount()) * sim->steps() / sim->wallSeconds() : 0.0;
   std::cerr << "sphflume: " << sim->steps() << " steps to t = " << sim->time() << " s in " << sim->wallSeconds() << " s ("
-            << std::setprecision(3) << pps << " particle-steps/s); results in " << dir.string() << "\n";
+            << std::setprecision(3) << pps << " particle-steps/s; gauges and probes " << sim->sampleSeconds()
+            << " s of it); results in " << dir.string() << "\n";
   return code;
 }
 

@@ -19,6 +19,7 @@
 #include "cuda_check.cuh"
 #include "cuda_kernels.cuh"
 #include "cuda_profile.hpp"
+#include "cuda_sampling.cuh"
 #include "sphflume/cuda_backend.hpp"
 
 namespace sph {
@@ -239,6 +240,48 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK_LAUNCH("dampKernel");
   }
 
+  bool sample(const SamplePoints& pts, std::vector<double>& levels, std::vector<double>& pressures) override {
+    const int gauges = int(pts.gaugeX.size()), probes = int(pts.probeX.size());
+    const double h = cfg_.physics.h;
+    const int scan = levelScanCount(pts.zMin, pts.zMax, h);
+    levels.assign(gauges, 0.0);
+    pressures.assign(probes, 0.0);
+    if (n_ == 0 || gauges + probes == 0) return false;
+    ensureBinned();
+    // In: gauge x, probe x, probe z. Out: each gauge's profile, then the probe pressures.
+    std::vector<double> in(pts.gaugeX);
+    in.insert(in.end(), pts.probeX.begin(), pts.probeX.end());
+    in.insert(in.end(), pts.probeZ.begin(), pts.probeZ.end());
+    const size_t outCount = size_t(gauges) * scan + probes;
+    if (in.size() > sampleInCap_ || outCount > sampleOutCap_) {
+      // A run asks the same points every time: this allocates once.
+      sampleIn_ = alloc<double>(std::max(in.size(), sampleInCap_));
+      sampleOut_ = alloc<double>(std::max(outCount, sampleOutCap_));
+      sampleInCap_ = std::max(in.size(), sampleInCap_);
+      sampleOutCap_ = std::max(outCount, sampleOutCap_);
+    }
+    SPH_CUDA_CHECK(cudaMemcpyAsync(sampleIn_, in.data(), sizeof(double) * in.size(), cudaMemcpyHostToDevice, stream_));
+    const SampleArgs a{grid_, cellStart_, s_.pos, s_.vrp, 4.f * cfg_.physics.h * cfg_.physics.h, cfg_.physics.mass, cfg_.physics.rho0,
+                       cfg_.physics.B};
+    if (cfg_.kernel == KernelKind::WendlandC2) {
+      launchSampling(a, WendlandC2<2>::make(cfg_.physics.h), gauges, scan, probes, pts, h);
+    } else {
+      launchSampling(a, CubicSpline<2>::make(cfg_.physics.h), gauges, scan, probes, pts, h);
+    }
+    std::vector<double> out(outCount);
+    SPH_CUDA_CHECK(cudaMemcpyAsync(out.data(), sampleOut_, sizeof(double) * outCount, cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    for (int g = 0; g < gauges; ++g) {
+      LevelScan s;
+      double level = std::nan("");
+      for (int k = 0; k < scan; ++k)
+        if (s.feed(levelScanHeight(k, pts.zMin, pts.zMax, h), out[size_t(g) * scan + k], pts.zMax, level)) break;
+      levels[g] = level;
+    }
+    std::copy(out.end() - probes, out.end(), pressures.begin());
+    return true;
+  }
+
   double lastInteractions() const override {
     if (lastEval_ == 2 && !countFresh_) {
       SPH_CUDA_CHECK(cudaEventSynchronize(done_));
@@ -254,6 +297,7 @@ class CudaBackend final : public Backend<2> {
     return timing_;
   }
   size_t deviceBytes() const { return deviceBytes_; }
+
   void setPhaseTiming(bool on) {
     timing_ = on;
     phases_ = CudaPhaseTimes{};
@@ -261,6 +305,36 @@ class CudaBackend final : public Backend<2> {
   }
 
  private:
+  // Cell ranges that hold for the current state: sorted at least once, and no particle has
+  // strayed past the keep margin since (the last corrector's flag, consumed here).
+  void ensureBinned() {
+    if (lastEval_ == 2) {
+      if (!countFresh_) SPH_CUDA_CHECK(cudaEventSynchronize(done_));
+      countFresh_ = true;
+      if (hostMax_->needSort) needSort_ = true, hostMax_->needSort = 0u;
+    }
+    if (!needSort_ && lastEval_ == 2) return;
+    // The bin and gather kernels redo the corrector's fault checks, so clearing them is safe.
+    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
+    sortAndGather(make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), make_float2(cfg_.domainMax[0], cfg_.domainMax[1]));
+    needSort_ = false;
+    ++sorts_;
+  }
+
+  template <class K>
+  void launchSampling(const SampleArgs& a, const K& kern, int gauges, int scan, int probes, const SamplePoints& pts, double h) {
+    if (gauges > 0) {
+      levelProfileKernel<K><<<blocksFor(gauges * scan), kBlock, 0, stream_>>>(a, kern, gauges, scan, sampleIn_, pts.zMin, pts.zMax, h,
+                                                                             sampleOut_);
+      SPH_CUDA_CHECK_LAUNCH("levelProfileKernel");
+    }
+    if (probes > 0) {
+      probePressureKernel<K><<<blocksFor(probes), kBlock, 0, stream_>>>(a, kern, probes, sampleIn_ + gauges, sampleIn_ + gauges + probes,
+                                                                       sampleOut_ + size_t(gauges) * scan);
+      SPH_CUDA_CHECK_LAUNCH("probePressureKernel");
+    }
+  }
+
   struct Arrays {
     float2* pos = nullptr;
     float4* vrp = nullptr;
@@ -322,6 +396,8 @@ class CudaBackend final : public Backend<2> {
     hostMotion_ = nullptr;
     s_ = Arrays{};
     star_ = Arrays{};
+    sampleIn_ = sampleOut_ = nullptr;
+    sampleInCap_ = sampleOutCap_ = 0;
   }
 
   template <bool Second>
@@ -392,6 +468,8 @@ class CudaBackend final : public Backend<2> {
   void* sortTemp_ = nullptr;
   size_t sortTempBytes_ = 0;
   DeviceMaxima* dMax_ = nullptr;
+  double *sampleIn_ = nullptr, *sampleOut_ = nullptr;  // gauge and probe buffers (sample())
+  size_t sampleInCap_ = 0, sampleOutCap_ = 0;
   DeviceMaxima* hostMax_ = nullptr;  // pinned
   PartMotion<2>* motion_ = nullptr;
   PartMotion<2>* hostMotion_ = nullptr;  // pinned

@@ -1,5 +1,6 @@
 #include "sphflume/gauges.hpp"
 
+#include "sphflume/level_scan.hpp"
 #include "sphflume/physics.hpp"
 
 #include <algorithm>
@@ -63,25 +64,20 @@ double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
   if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::stable_sort(near.begin(), near.end(), [](const Near& a, const Near& b) { return a.z < b.z; });
 
-  const double step = h_ / 8.0, reach = 2.0 * h_;
+  const double reach = 2.0 * h_;
+  const int count = levelScanCount(zMin, zMax, h_);
   size_t lo = 0;
-  bool inside = false;  // reached the bed or the water yet?
-  double prevZ = zMin, prevC = 0.0;
-  for (int k = 0;; ++k) {
-    const double z = std::min(zMin + k * step, zMax);
+  LevelScan scan;
+  double level = std::numeric_limits<double>::quiet_NaN();
+  for (int k = 0; k < count; ++k) {
+    const double z = levelScanHeight(k, zMin, zMax, h_);
     while (lo < near.size() && near[lo].z < z - reach) ++lo;
     double c = 0.0;
     for (size_t j = lo; j < near.size() && near[j].z <= z + reach; ++j)
       c += near[j].volume * kernelW(std::hypot(double(near[j].dx), double(near[j].z) - z));
-    if (!inside) {
-      inside = c >= 0.5;
-    } else if (c < 0.5) {
-      return prevZ + (prevC - 0.5) / (prevC - c) * (z - prevZ);
-    }
-    if (z >= zMax) return inside ? zMax : std::numeric_limits<double>::quiet_NaN();
-    prevZ = z;
-    prevC = c;
+    if (scan.feed(z, c, zMax, level)) break;
   }
+  return level;
 }
 
 double GaugeIndex::probePressure(double x, double z) const {

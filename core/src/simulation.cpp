@@ -89,6 +89,10 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   samples_.columns.push_back("time");
   for (const Gauge& g : scene_.gauges) samples_.columns.push_back(g.name);
   for (const Probe& p : scene_.probes) samples_.columns.push_back(p.name);
+  for (const Gauge& g : scene_.gauges) samplePoints_.gaugeX.push_back(g.x);
+  samplePoints_.zMin = config_.grid.origin[1];
+  samplePoints_.zMax = scene_.domainMax[1];
+  for (const Probe& p : scene_.probes) samplePoints_.probeX.push_back(p.point[0]), samplePoints_.probeZ.push_back(p.point[1]);
   sample();
 }
 
@@ -155,7 +159,6 @@ void Simulation::step(double target) {
   time_ += dt;
   ++steps_;
   particlesCurrent_ = false;
-  interactions_ = backend_->lastInteractions();
   if (time_ >= nextSample_ - 1e-12) sample();
 }
 
@@ -212,25 +215,28 @@ double Simulation::fluidMass() {
 }
 
 void Simulation::sample() {
+  const auto start = std::chrono::steady_clock::now();
   std::vector<double> row{time_};
   nextSample_ = (std::floor(time_ / scene_.run.gaugeInterval + 1e-9) + 1.0) * scene_.run.gaugeInterval;
-  if (scene_.gauges.empty() && scene_.probes.empty()) {
-    samples_.rows.push_back(std::move(row));
-    return;
+  std::vector<double> levels, pressures;
+  const bool any = !samplePoints_.gaugeX.empty() || !samplePoints_.probeX.empty();
+  if (any && !backend_->sample(samplePoints_, levels, pressures)) {
+    const ParticleSet<2>& ps = particles();
+    const std::vector<float> p = this->pressures();
+    std::vector<uint8_t> fluid(ps.size());
+    for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
+    const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1, float(constants_.mass)};
+    std::vector<double> columns = samplePoints_.gaugeX;
+    columns.insert(columns.end(), samplePoints_.probeX.begin(), samplePoints_.probeX.end());
+    const GaugeIndex index(view, scene_.physics.kernel, constants_.h, columns);
+    for (double x : samplePoints_.gaugeX) levels.push_back(index.waterLevel(x, samplePoints_.zMin, samplePoints_.zMax));
+    for (size_t k = 0; k < samplePoints_.probeX.size(); ++k)
+      pressures.push_back(index.probePressure(samplePoints_.probeX[k], samplePoints_.probeZ[k]));
   }
-  const ParticleSet<2>& ps = particles();
-  const std::vector<float> p = pressures();
-  std::vector<uint8_t> fluid(ps.size());
-  for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
-  const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1, float(constants_.mass)};
-  std::vector<double> columns;
-  for (const Gauge& g : scene_.gauges) columns.push_back(g.x);
-  for (const Probe& pr : scene_.probes) columns.push_back(pr.point[0]);
-  const GaugeIndex index(view, scene_.physics.kernel, constants_.h, columns);
-  const double zMin = config_.grid.origin[1], zMax = scene_.domainMax[1];
-  for (const Gauge& g : scene_.gauges) row.push_back(index.waterLevel(g.x, zMin, zMax));
-  for (const Probe& pr : scene_.probes) row.push_back(index.probePressure(pr.point[0], pr.point[1]));
+  row.insert(row.end(), levels.begin(), levels.end());
+  row.insert(row.end(), pressures.begin(), pressures.end());
   samples_.rows.push_back(std::move(row));
+  sampleWall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace sph

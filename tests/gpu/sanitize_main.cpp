@@ -16,9 +16,10 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : SPHFLUME_SCENES;
   const int steps = argc > 2 ? std::stoi(argv[2]) : 20;
   // The dam break at dp = 0.02: ~600 particles, fluid and moving-free walls; cubic spline
-  // and delta-SPH off in a second run cover the other kernel instantiations.
+  // and delta-SPH off in a second run cover the other kernel instantiations. Gauges and
+  // probes are sampled after every step, so their kernels are checked too.
   for (const char* kernel : {"wendland", "cubic"}) {
-    const sph::Scene sc = sph::readScene(dir + "/dam_break.json", {sph::parseOverride("dp=0.02"), sph::parseOverride(std::string("physics.kernel=") + kernel),
+    const sph::Scene sc = sph::readScene(dir + "/dam_break.json", {sph::parseOverride("dp=0.02"), sph::parseOverride(std::string("physics.kernel=") + kernel), sph::parseOverride("run.gauge_interval=0.0001"),
                                                                    sph::parseOverride(std::string("physics.delta_sph.enabled=") + (kernel[0] == 'c' ? "false" : "true"))});
     sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0});
     for (int s = 0; s < steps; ++s) sim.advanceTo(sim.time() + 1e-4);

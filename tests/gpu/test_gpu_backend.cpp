@@ -290,4 +290,56 @@ TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
   EXPECT_EQ(gpu.fluidMass(), gpu.initialFluidMass());
 }
 
+// Gauges and probes on the GPU (CudaBackend::sample) against GaugeIndex on the same state,
+// downloaded. Both sum the same kernel-weighted terms over the same particles; they differ by
+// the order of the sums and by the float distance (the host takes it in double): ~1e-6 of
+// the volume fraction, so the level moves by ~1e-6 h, and the pressures by ~1 Pa (one ulp of
+// the density through B (rho/rho0)^7, B ~ 1e6 Pa). Allowed: 1e-3 dp and 1e-4 rho0 g d.
+void expectSamplesMatchHostIndex(Simulation& sim) {
+  const Scene& sc = sim.scene();
+  const std::vector<double>& row = sim.samples().rows.back();
+  ASSERT_NEAR(row[0], sim.time(), 1e-9);
+  const ParticleSet<2>& ps = sim.particles();
+  const std::vector<float> p = sim.pressures();
+  std::vector<uint8_t> fluid(ps.size());
+  for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
+  const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1,
+                          float(sim.constants().mass)};
+  const GaugeIndex index(view, sc.physics.kernel, sim.constants().h);
+  const SamplePoints& pts = sim.samplePoints();
+  ASSERT_EQ(row.size(), 1 + pts.gaugeX.size() + pts.probeX.size());
+  const double pScale = 1e-4 * sc.physics.rho0 * sc.physics.gravity * sim.constants().depth;
+  double worstLevel = 0, worstP = 0;
+  for (size_t g = 0; g < pts.gaugeX.size(); ++g) {
+    const double host = index.waterLevel(pts.gaugeX[g], pts.zMin, pts.zMax), gpu = row[1 + g];
+    ASSERT_EQ(std::isnan(host), std::isnan(gpu)) << sc.gauges[g].name;
+    if (std::isnan(host)) continue;
+    EXPECT_NEAR(gpu, host, 1e-3 * sc.dp) << sc.gauges[g].name;
+    worstLevel = std::max(worstLevel, std::fabs(gpu - host));
+  }
+  size_t wet = 0;
+  for (size_t k = 0; k < pts.probeX.size(); ++k) {
+    const double host = index.probePressure(pts.probeX[k], pts.probeZ[k]), gpu = row[1 + pts.gaugeX.size() + k];
+    ASSERT_EQ(std::isnan(host), std::isnan(gpu)) << sc.probes[k].name;
+    if (std::isnan(host)) continue;
+    ++wet;
+    EXPECT_NEAR(gpu, host, pScale) << sc.probes[k].name;
+    worstP = std::max(worstP, std::fabs(gpu - host));
+  }
+  std::printf("t = %.3f s: %zu gauges, largest level difference %.3g dp; %zu of %zu probes wet, largest pressure difference %.3g Pa\n",
+              sim.time(), pts.gaugeX.size(), worstLevel / sc.dp, wet, pts.probeX.size(), worstP);
+  EXPECT_GT(wet, 0u);
+}
+
+TEST(GpuSampling, GaugesAndProbesMatchTheHostIndexOnTheSameState) {
+  SKIP_WITHOUT_GPU();
+  const Scene sc = loadScene("breakwater_B_quick");
+  ASSERT_FALSE(sc.gauges.empty());
+  ASSERT_FALSE(sc.probes.empty());
+  Simulation gpu(sc, BackendChoice{"cuda", 0});
+  expectSamplesMatchHostIndex(gpu);  // before the first step (the backend sorts for it)
+  gpu.advanceTo(8.0);                // the wave has left the piston; sorts have happened
+  expectSamplesMatchHostIndex(gpu);
+}
+
 }  // namespace

@@ -44,6 +44,13 @@ struct StepMaxima {
   long faultParticle = -1;
 };
 
+// The gauges and probes of a run (gauges.hpp says what each measures).
+struct SamplePoints {
+  std::vector<double> gaugeX;  // water level on the vertical line x = gaugeX
+  double zMin = 0.0, zMax = 0.0;  // the level scan's range
+  std::vector<double> probeX, probeZ;  // pressure at these points
+};
+
 template <int D>
 class Backend {
  public:
@@ -65,6 +72,14 @@ class Backend {
   virtual void damp(float xStart, float xEnd, float strength, float dt) {
     (void)xStart, (void)xEnd, (void)strength, (void)dt;
     throw std::runtime_error("damping zones are not available on the " + name() + " backend; use --backend cpu");
+  }
+
+  // Water level at each gauge and pressure at each probe for the current state, with
+  // GaugeIndex's definitions, evaluated where the particles live. False when the backend
+  // has no sampler of its own: the caller then samples downloaded particles with GaugeIndex.
+  virtual bool sample(const SamplePoints& points, std::vector<double>& levels, std::vector<double>& pressures) {
+    (void)points, (void)levels, (void)pressures;
+    return false;
   }
 
   // Neighbour pairs (i, j != i, r_ij < 2h) the last evaluation visited, for the speed report.

@@ -41,7 +41,9 @@ class Simulation {
   double time() const { return time_; }
   long steps() const { return steps_; }
   double wallSeconds() const { return wall_; }
-  double interactionsPerStep() const { return interactions_; }
+  double interactionsPerStep() const { return steps_ > 0 ? backend_->lastInteractions() : 0.0; }
+  // Wall seconds spent sampling gauges and probes (included in wallSeconds()).
+  double sampleSeconds() const { return sampleWall_; }
   size_t particleCount() const { return particles_.size(); }
   size_t fluidCount() const { return fluidCount_; }
 
@@ -54,6 +56,8 @@ class Simulation {
   // The particles at the current time, in generation order.
   const ParticleSet<2>& particles();
   const SampleTable& samples() const { return samples_; }
+  // Where the samples are taken (the scene's gauges and probes, and the level scan's range).
+  const SamplePoints& samplePoints() const { return samplePoints_; }
   // Fluid mass inside the domain now (kg per metre of flume width in 2-D).
   double fluidMass();
   double initialFluidMass() const { return fluidCount_ * constants_.mass; }
@@ -74,7 +78,8 @@ class Simulation {
   BackendConfig<2> config_;
   std::unique_ptr<Backend<2>> backend_;
   std::string backendReason_;
-  double time_ = 0.0, wall_ = 0.0, interactions_ = 0.0, nextSample_ = 0.0;
+  SamplePoints samplePoints_;
+  double time_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0;
   long steps_ = 0;
   SampleTable samples_;
 };
