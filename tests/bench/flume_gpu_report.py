@@ -1,0 +1,190 @@
+#!/usr/bin/env python3
+"""Figures of the whole flume runs made on the GPU machine (issues 5 and 6).
+
+    /usr/bin/python3 tests/bench/flume_gpu_report.py RUNS_DIR [--sphflume build/core/sphflume]
+                                                     [--out tests/bench/results/flume_gpu.md]
+
+RUNS_DIR holds one folder per run, as tests/bench/flume_gpu_device.sh leaves them (summary.json,
+gauges.csv, log). Every number comes from the run's own files through `sphflume analyze`:
+  - each run's size, steps, wall time and particle-steps/s (VALIDATION §6);
+  - Kt = H_t / H_empty at the gauge 10 m behind the structure, the empty flume at the same dp,
+    over the last 8 s (two periods); the run-up on the upstream row and the reflection in front;
+    Kt of each variant against its finest run;
+  - flume_long: the wave height along 5 wavelengths, each gauge over the same part of the wave
+    train (the window moves with the group velocity);
+  - flume_short: H at L1 against the target (H/dp >= 20), and the second harmonic split into
+    its bound and free waves with first- and second-order (Madsen) piston motion.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+SCENES = os.path.join(REPO, "states", "scenes")
+STILL_WATER = 6.0  # m, the depth of every flume scene
+PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
+
+
+def parse():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("runs")
+    p.add_argument("--sphflume", default=os.path.join(REPO, "build", "core", "sphflume"))
+    p.add_argument("--out", default=os.path.join(HERE, "results", "flume_gpu.md"))
+    return p.parse_args()
+
+
+def load_runs(root):
+    runs = []
+    for label in sorted(os.listdir(root)):
+        d = os.path.join(root, label)
+        path = os.path.join(d, "summary.json")
+        if not os.path.isfile(path):
+            print("flume_gpu_report: %s has no summary.json (the run did not finish writing); skipped" % label, file=sys.stderr)
+            continue
+        with open(path) as f:
+            s = json.load(f)
+        runs.append({"label": label, "dir": d, "summary": s, "scene": s["scene"], "dp": s["dp"], "end": s["sim_time"]})
+    return runs
+
+
+def analyze(a, run, t0, t1, extra=()):
+    cmd = [a.sphflume, "analyze", os.path.join(run["dir"], "gauges.csv"), "--from", "%g" % t0, "--to", "%g" % t1]
+    cmd += list(extra)
+    if extra:
+        cmd += ["--scene", os.path.join(SCENES, run["scene"] + ".json")]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def group_velocity(period, depth):
+    omega = 2 * math.pi / period
+    k = omega * omega / 9.81
+    for _ in range(100):  # Newton on omega^2 = g k tanh(k d)
+        f = 9.81 * k * math.tanh(k * depth) - omega * omega
+        df = 9.81 * math.tanh(k * depth) + 9.81 * k * depth / math.cosh(k * depth) ** 2
+        k -= f / df
+    c = omega / k
+    return c * 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)), 2 * math.pi / k
+
+
+def fmt(x, spec="%.3f"):
+    return spec % x if x is not None and not (isinstance(x, float) and math.isnan(x)) else "-"
+
+
+def speed_table(runs):
+    lines = ["| run | scene | dp (m) | particles | steps | simulated s | wall s | particle-steps/s | sampling s | status |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in runs:
+        s = r["summary"]
+        lines.append("| %s | %s | %g | %d | %d | %.2f | %.1f | %.3g | %.2f | %s |" % (
+            r["label"], r["scene"], r["dp"], s["particles"], s["steps"], s["sim_time"], s["wall_s"], s["particle_steps_per_s"],
+            s.get("sample_seconds", float("nan")), s["status"]))
+    devices = sorted({r["summary"]["device"] for r in runs})
+    return lines + ["", "Device: " + "; ".join(devices) + ". Wall time is the time spent advancing (generation and "
+                    "file writing excluded); sampling is the part of it spent on gauges and probes."]
+
+
+def transmission(a, runs):
+    full = [r for r in runs if r["scene"] in ("flume_empty", "breakwater_A", "breakwater_B") and r["end"] >= 29.9]
+    empty = {r["dp"]: r for r in full if r["scene"] == "flume_empty"}
+    lines = ["| scene | dp (m) | H at L1 (m) | H transmitted (m) | Kt | max transmitted H (m) | paper max (m) | run-up H_P (m) | Kr |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    kts = {}
+    for r in sorted(full, key=lambda r: (r["scene"], -r["dp"])):
+        t0, t1 = r["end"] - 8.0, r["end"]
+        st = analyze(a, r, t0, t1, ["--reflection", "mf1,mf2,mf3"])
+        c = st["columns"]
+        ht = c["transmitted"]["mean_height"]
+        kt = None
+        if r["scene"] != "flume_empty" and r["dp"] in empty:
+            he = analyze(a, empty[r["dp"]], t0, t1)["columns"]["transmitted"]["mean_height"]
+            kt = ht / he if ht and he else None
+            kts.setdefault(r["scene"], []).append((r["dp"], kt))
+        runup = [v["max"] for k, v in c.items() if k.startswith("runup_") and k.endswith("_row1")]
+        lines.append("| %s | %g | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["scene"], r["dp"], fmt(c["L1"]["mean_height"], "%.2f"), fmt(ht, "%.2f"), fmt(kt, "%.2f"),
+            fmt(c["transmitted"]["max_height"], "%.2f"), PAPER_MAX_TRANSMITTED.get(r["scene"], "-"),
+            fmt(runup[0] - STILL_WATER if runup and runup[0] is not None else None, "%.2f"),
+            fmt(st["reflection"]["coefficient"], "%.3f")))
+    lines += ["", "Statistics over the last 8 s (two periods) of each 30 s run; Kt = H_t / H_empty at x = 54 m with the "
+              "empty flume at the same dp; run-up: highest level 2h upstream of the upstream row above still water; Kr from "
+              "mf1-mf3 (Mansard & Funke)."]
+    for scene, points in sorted(kts.items()):
+        points.sort(key=lambda p: p[0])
+        finest = points[0]
+        if len(points) > 1 and finest[1]:
+            lines += ["", "Kt of %s against its finest run (dp %g m, Kt %.3f): " % (scene, finest[0], finest[1]) + ", ".join(
+                "dp %g m: %.3f (%+.1f %%)" % (dp, kt, 100 * (kt / finest[1] - 1)) for dp, kt in points[1:] if kt)]
+    return lines
+
+
+def decay(a, runs):
+    lines = []
+    for r in [r for r in runs if r["scene"] == "flume_long"]:
+        with open(os.path.join(SCENES, "flume_long.json")) as f:
+            scene = json.load(f)
+        wave = next(s["motion"]["wave"] for s in scene["solids"] if "motion" in s)
+        cg, length = group_velocity(wave["period"], wave["depth"])
+        piston = 2.0  # m, the piston's rest face
+        gauges = [g for g in scene["gauges"] if g["name"] in ("L1", "L2", "L3", "L4", "L5")]
+        # The window at L1 starts after the ramp (6 s) and the travel to L1; each further gauge
+        # looks at the same part of the train, cg later.
+        start_l1 = wave["ramp"] + (gauges[0]["x"] - piston) / cg + wave["period"]
+        rows, heights = [], []
+        for g in gauges:
+            t0 = start_l1 + (g["x"] - gauges[0]["x"]) / cg
+            t1 = t0 + 2 * wave["period"]
+            if t1 > r["end"] + 1e-6:
+                rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1))
+                continue
+            h = analyze(a, r, t0, t1)["columns"][g["name"]]["mean_height"]
+            heights.append((g["name"], h))
+            rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h,
+                                                                              100 * (h / wave["height"] - 1)))
+        lines += ["dp %g m, %.0f s: group velocity %.2f m/s, L = %.1f m." % (r["dp"], r["end"], cg, length), "",
+                  "| gauge | x (m) | wavelengths from the piston | window (s) | H (m) |", "|---|---|---|---|---|"] + rows
+        if len(heights) >= 2:
+            (n0, h0), (n1, h1) = heights[0], heights[-1]
+            lines += ["", "Decay %s -> %s: %.1f %%; %s against the target H = %.2f m: %+.1f %%." % (
+                n0, n1, 100 * (1 - h1 / h0), n1, wave["height"], 100 * (h1 / wave["height"] - 1))]
+    return lines
+
+
+def harmonics(a, runs):
+    lines = []
+    short = [r for r in runs if r["scene"] == "flume_short"]
+    if not short:
+        return lines
+    lines += ["| run | dp (m) | H/dp | H at L1, 18-28 s (m) | vs 1.5 m | bound 2nd harmonic (m) | free 2nd harmonic (m) | Stokes bound (m) |",
+              "|---|---|---|---|---|---|---|---|"]
+    for r in short:
+        h = analyze(a, r, 18.0, 28.0)["columns"]["L1"]["mean_height"]
+        sh = analyze(a, r, 24.0, min(36.0, r["end"]), ["--harmonics", "h08,h12,h16,h20,L1"])["second_harmonic"]
+        lines.append("| %s | %g | %.0f | %.3f | %+.1f %% | %.4f | %.4f | %.4f |" % (
+            r["label"], r["dp"], 1.5 / r["dp"], h, 100 * (h / 1.5 - 1), sh["bound_amplitude"], sh["free_amplitude"], sh["stokes_bound_amplitude"]))
+    return lines + ["", "Second harmonic: least-squares split over gauges h08, h12, h16, h20, L1, t = 24-36 s "
+                    "(`sphflume analyze --harmonics`)."]
+
+
+def main():
+    a = parse()
+    runs = load_runs(a.runs)
+    if not runs:
+        sys.exit("flume_gpu_report: no finished runs in " + a.runs)
+    out = ["# Whole flume runs on the GPU", "", "Made by `tests/bench/flume_gpu_device.sh` on the GPU machine and "
+           "`tests/bench/flume_gpu_report.py` here.", "", "## Speed", ""] + speed_table(runs)
+    for title, part in (("Transmission (issue 5)", transmission(a, runs)), ("Wave height along 5 wavelengths", decay(a, runs)),
+                        ("Generation at H/dp >= 20, and Madsen's correction", harmonics(a, runs))):
+        if part:
+            out += ["", "## " + title, ""] + part
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out, "w") as f:
+        f.write("\n".join(out) + "\n")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
