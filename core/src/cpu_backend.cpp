@@ -157,7 +157,7 @@ class CpuBackend final : public Backend<D> {
     const PhysicsParams<D> p = cfg_.physics;
     const K kernel = K::make(p.h);
     const float support2 = 4.f * p.h * p.h;
-    const float listRadius = 2.f * p.h * (1.f + kNeighbourSkin);
+    const float listRadius = float(skinRadius(p.h));
     const float listRadius2 = listRadius * listRadius;
     const long n = long(r.size());
     long densityFault = n;

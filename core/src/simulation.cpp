@@ -36,7 +36,7 @@ BackendConfig<2> backendConfig(const Scene& sc, const RunConstants& k, const Par
   double lo[2] = {sc.domainMin[0], sc.domainMin[1]}, hi[2] = {sc.domainMax[0], sc.domainMax[1]};
   for (size_t i = 0; i < ps.size(); ++i)
     for (int d = 0; d < 2; ++d) lo[d] = std::min(lo[d], double(ps.pos[i][d])), hi[d] = std::max(hi[d], double(ps.pos[i][d]));
-  const double cell = 2.0 * k.h * (1.0 + kNeighbourSkin);
+  const double cell = skinRadius(k.h);
   c.grid.invCell = float(1.0 / cell);
   for (int d = 0; d < 2; ++d) {
     c.grid.origin[d] = float(lo[d] - cell);

@@ -12,6 +12,10 @@ namespace sph {
 // (the time step enforces dt * max|v| <= kNeighbourSkin * 2h).
 constexpr float kNeighbourSkin = 0.05f;
 
+// The reach that covers every pair of a step: the support 2h plus the skin. The CPU's cells
+// are this wide and its neighbour lists keep candidates within it.
+SPH_HD double skinRadius(double h) { return 2.0 * h * (1.0 + kNeighbourSkin); }
+
 template <int D>
 struct CellGrid {
   Vec<D> origin;
