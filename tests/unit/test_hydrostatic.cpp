@@ -22,7 +22,7 @@ class Hydrostatic : public ::testing::Test {
     for (int t = 1; t <= int(scene_->run.endTime); ++t) {
       sim_->advanceTo(t);
       maxSpeed_ = std::max(maxSpeed_, maxFluidSpeed(sim_->particles()));
-      throughWalls_ += fluidOutsideTank(sim_->particles(), 1.0);
+      throughWalls_ += fluidOutsideTank(sim_->particles(), *scene_);
     }
   }
   static void TearDownTestSuite() {

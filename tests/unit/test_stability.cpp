@@ -108,7 +108,7 @@ class PlatesDamBreak : public ::testing::Test {
     overTheTop_ = watch.overTheTop, downstream_ = watch.downstreamOfLastRow();
     fluid_ = long(sim.fluidCount());
     massExact_ = sim.fluidMass() == sim.initialFluidMass();
-    outside_ = fluidOutsideTank(sim.particles(), 1.61);
+    outside_ = fluidOutsideTank(sim.particles(), sc);
   }
   static long insidePlates_, throughPlates_, throughGaps_, overTheTop_, downstream_, fluid_, outside_;
   static bool massExact_;
@@ -174,7 +174,7 @@ double fluidEnergy(Simulation& sim) {  // kinetic + potential, J per metre of wi
 
 TEST(WallImpact, FinitePressurePeakNoBlowUpNothingThroughTheWall) {
   const Scene sc = sceneWith(SPHFLUME_SCENES "/wall_impact.json");
-  const double length = 1.2;
+  const double length = tankOf(sc).max[0];  // the wall the column runs into
   Simulation sim(sc, BackendChoice{"cpu", 0});
   const double h = sim.constants().h, c0 = sim.constants().c0;
   // The energy the run may ever have: the column's potential energy plus the elastic energy
@@ -217,7 +217,7 @@ TEST(WallImpact, FinitePressurePeakNoBlowUpNothingThroughTheWall) {
   EXPECT_LT(peak, kRho0 * c0 * ritter);
   // No blow-up: a dissipative flow released from rest never gains energy.
   EXPECT_LE(maxEnergy, budget);
-  EXPECT_EQ(fluidOutsideTank(sim.particles(), length), 0);
+  EXPECT_EQ(fluidOutsideTank(sim.particles(), sc), 0);
   EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
 }
 
@@ -287,7 +287,7 @@ double LongSloshing::noiseEarly_ = 0.0, LongSloshing::noiseLate_ = 0.0;
 
 TEST_F(LongSloshing, MassExactAndNothingThroughAWall) {
   EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
-  EXPECT_EQ(fluidOutsideTank(sim_->particles(), kSloshLength), 0);
+  EXPECT_EQ(fluidOutsideTank(sim_->particles(), *scene_), 0);
 }
 
 TEST_F(LongSloshing, MeanWaterLevelDoesNotDrift) {
