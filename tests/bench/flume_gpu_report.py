@@ -93,6 +93,8 @@ def transmission(a, runs):
     lines = ["| scene | dp (m) | H at L1 (m) | H transmitted (m) | Kt | max transmitted H (m) | paper max (m) | run-up H_P (m) | Kr |",
              "|---|---|---|---|---|---|---|---|---|"]
     kts = {}
+    if not full:
+        return []
     for r in sorted(full, key=lambda r: (r["scene"], -r["dp"])):
         t0, t1 = r["end"] - 8.0, r["end"]
         st = analyze(a, r, t0, t1, ["--reflection", "mf1,mf2,mf3"])
