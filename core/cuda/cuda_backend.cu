@@ -261,8 +261,8 @@ class CudaBackend final : public Backend<2> {
       sampleOutCap_ = std::max(outCount, sampleOutCap_);
     }
     SPH_CUDA_CHECK(cudaMemcpyAsync(sampleIn_, in.data(), sizeof(double) * in.size(), cudaMemcpyHostToDevice, stream_));
-    const SampleArgs a{grid_, cellStart_, s_.pos, s_.vrp, 4.f * cfg_.physics.h * cfg_.physics.h, cfg_.physics.mass, cfg_.physics.rho0,
-                       cfg_.physics.B};
+    const DeviceState a{grid_, cellStart_, s_.pos, s_.vrp, 4.0 * cfg_.physics.h * cfg_.physics.h, cfg_.physics.mass, cfg_.physics.rho0,
+                        cfg_.physics.B};
     if (cfg_.kernel == KernelKind::WendlandC2) {
       launchSampling(a, WendlandC2<2>::make(cfg_.physics.h), gauges, scan, probes, pts, h);
     } else {
@@ -322,7 +322,7 @@ class CudaBackend final : public Backend<2> {
   }
 
   template <class K>
-  void launchSampling(const SampleArgs& a, const K& kern, int gauges, int scan, int probes, const SamplePoints& pts, double h) {
+  void launchSampling(const DeviceState& a, const K& kern, int gauges, int scan, int probes, const SamplePoints& pts, double h) {
     if (gauges > 0) {
       levelProfileKernel<K><<<blocksFor(gauges * scan), kBlock, 0, stream_>>>(a, kern, gauges, scan, sampleIn_, pts.zMin, pts.zMax, h,
                                                                              sampleOut_);

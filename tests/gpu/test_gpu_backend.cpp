@@ -292,9 +292,10 @@ TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
 
 // Gauges and probes on the GPU (CudaBackend::sample) against GaugeIndex on the same state,
 // downloaded. Both sum the same kernel-weighted terms over the same particles; they differ by
-// the order of the sums and by the float distance (the host takes it in double): ~1e-6 of
-// the volume fraction, so the level moves by ~1e-6 h, and the pressures by ~1 Pa (one ulp of
-// the density through B (rho/rho0)^7, B ~ 1e6 Pa). Allowed: 1e-3 dp and 1e-4 rho0 g d.
+// the order of the sums, the GPU's 2-ulp division in V = m / rho (~2e-7 of the volume
+// fraction, so ~1e-7 h in the level) and FMA contraction in B ((rho/rho0)^7 - 1), which
+// moves a pressure by ~0.1 Pa (B ~ 1e6 Pa times 1e-7). Allowed: 1e-3 dp and 1e-4 rho0 g d
+// (0.6 Pa at d = 6 m); the CPU-side test of the same sums (test_device_sampling.cpp) is tighter.
 void expectSamplesMatchHostIndex(Simulation& sim) {
   const Scene& sc = sim.scene();
   const std::vector<double>& row = sim.samples().rows.back();
