@@ -244,9 +244,10 @@ class CudaBackend final : public Backend<2> {
     const int gauges = int(pts.gaugeX.size()), probes = int(pts.probeX.size());
     const double h = cfg_.physics.h;
     const int scan = levelScanCount(pts.zMin, pts.zMax, h);
+    if (n_ == 0 || gauges + probes == 0) return false;
+    if (lastEval_ == 1) throw std::logic_error("CUDA backend: sample() between beginStep() and finishStep()");
     levels.assign(gauges, 0.0);
     pressures.assign(probes, 0.0);
-    if (n_ == 0 || gauges + probes == 0) return false;
     ensureBinned();
     // In: gauge x, probe x, probe z. Out: each gauge's profile, then the probe pressures.
     std::vector<double> in(pts.gaugeX);
