@@ -47,8 +47,15 @@ def parse():
     return p.parse_args()
 
 
-def scene_overrides(a, variant):
+def scene_overrides(a, scene, variant):
     sets = list(a.set)
+    # The piston (solids.1, rest face at x = 2 m) must be at least 2h thick; the scenes make it
+    # 0.25 m, enough down to dp = 0.083 m.
+    with open(os.path.join(SCENES, scene + ".json")) as f:
+        spec = json.load(f)
+    piston = spec["solids"][1]["box"]
+    thickness = max(piston["max"][0] - piston["min"][0], 2 * spec["physics"]["h_over_dp"] * a.dp)
+    sets.append("solids.1.box.min=[%g,%g]" % (piston["max"][0] - thickness, piston["min"][1]))
     if variant:
         # Plates must be at least 2 dp thick to be watertight on the lattice; face probes at
         # least dp apart.
@@ -64,7 +71,7 @@ def run_scene(a, scene, variant):
            "--window", str(a.window[0]), str(a.window[1])]
     if variant:
         cmd += ["--plates", variant + "_row*", "--snapshots", "14", "16", "18", "22"]
-    for s in scene_overrides(a, variant):
+    for s in scene_overrides(a, scene, variant):
         cmd += ["--set", s]
     print("flume_report: running", scene, "(dp %g m, %g s)" % (a.dp, a.end_time), flush=True)
     start = time.time()
