@@ -17,7 +17,7 @@ using namespace sph::cuda;
 // The configuration's grid as Simulation builds it for a box [0, 1.6] x [0, 0.8].
 CellGrid<2> configGrid(double h) {
   CellGrid<2> g{};
-  const double cell = 2.0 * h * (1.0 + kNeighbourSkin);
+  const double cell = skinRadius(h);
   g.invCell = float(1.0 / cell);
   const double lo[2] = {0.0, 0.0}, hi[2] = {1.6, 0.8};
   for (int d = 0; d < 2; ++d) {
