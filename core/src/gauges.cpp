@@ -10,6 +10,11 @@
 
 namespace sph {
 
+ParticleSetView::ParticleSetView(const ParticleSet<2>& ps, const std::vector<float>& pressure, float mass) : fluid_(ps.size()) {
+  for (size_t i = 0; i < ps.size(); ++i) fluid_[i] = ps.type[i] == kParticleFluid;
+  view_ = ParticleView{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), pressure.data(), fluid_.data(), 1, mass};
+}
+
 GaugeIndex::GaugeIndex(const ParticleView& particles, KernelKind kernel, double h, const std::vector<double>& onlyNearX)
     : p_(particles), kernel_(kernel), h_(h) {
   // The same float bounds as forColumn, so a kept set answers exactly as the full one.

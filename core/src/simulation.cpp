@@ -223,12 +223,10 @@ void Simulation::sample() {
   if (any && !backend_->sample(samplePoints_, levels, pressures)) {
     const ParticleSet<2>& ps = particles();
     const std::vector<float> p = this->pressures();
-    std::vector<uint8_t> fluid(ps.size());
-    for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
-    const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1, float(constants_.mass)};
+    const ParticleSetView view(ps, p, float(constants_.mass));
     std::vector<double> columns = samplePoints_.gaugeX;
     columns.insert(columns.end(), samplePoints_.probeX.begin(), samplePoints_.probeX.end());
-    const GaugeIndex index(view, scene_.physics.kernel, constants_.h, columns);
+    const GaugeIndex index(view.view(), scene_.physics.kernel, constants_.h, columns);
     for (double x : samplePoints_.gaugeX) levels.push_back(index.waterLevel(x, samplePoints_.zMin, samplePoints_.zMax));
     for (size_t k = 0; k < samplePoints_.probeX.size(); ++k)
       pressures.push_back(index.probePressure(samplePoints_.probeX[k], samplePoints_.probeZ[k]));

@@ -74,10 +74,9 @@ TEST(DeviceSampling, GaugesAndProbesMatchGaugeIndexAfterParticlesStray) {
   ASSERT_EQ(sc.physics.kernel, KernelKind::WendlandC2);
 
   std::vector<float> pressure(n);
-  std::vector<uint8_t> fluid(n);
-  for (size_t i = 0; i < n; ++i) pressure[i] = pressureFromDensity(ps.rho[i], p.rho0, p.B), fluid[i] = ps.type[i] == kParticleFluid;
-  const ParticleView view{n, &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), pressure.data(), fluid.data(), 1, p.mass};
-  const GaugeIndex index(view, sc.physics.kernel, g.constants.h);
+  for (size_t i = 0; i < n; ++i) pressure[i] = pressureFromDensity(ps.rho[i], p.rho0, p.B);
+  const ParticleSetView view(ps, pressure, p.mass);
+  const GaugeIndex index(view.view(), sc.physics.kernel, g.constants.h);
 
   const double zMin = cfg.grid.origin[1], zMax = sc.domainMax[1], h = p.h;
   const int scan = levelScanCount(zMin, zMax, h);

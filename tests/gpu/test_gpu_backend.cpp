@@ -302,11 +302,8 @@ void expectSamplesMatchHostIndex(Simulation& sim) {
   ASSERT_NEAR(row[0], sim.time(), 1e-9);
   const ParticleSet<2>& ps = sim.particles();
   const std::vector<float> p = sim.pressures();
-  std::vector<uint8_t> fluid(ps.size());
-  for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
-  const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1,
-                          float(sim.constants().mass)};
-  const GaugeIndex index(view, sc.physics.kernel, sim.constants().h);
+  const ParticleSetView view(ps, p, float(sim.constants().mass));
+  const GaugeIndex index(view.view(), sc.physics.kernel, sim.constants().h);
   const SamplePoints& pts = sim.samplePoints();
   ASSERT_EQ(row.size(), 1 + pts.gaugeX.size() + pts.probeX.size());
   const double pScale = 1e-4 * sc.physics.rho0 * sc.physics.gravity * sim.constants().depth;

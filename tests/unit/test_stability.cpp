@@ -261,17 +261,14 @@ class LongSloshing : public ::testing::Test {
   static double particlePressureNoise(Simulation& sim) {
     const ParticleSet<2>& ps = sim.particles();
     const std::vector<float> p = sim.pressures();
-    std::vector<uint8_t> fluid(ps.size());
-    for (size_t i = 0; i < ps.size(); ++i) fluid[i] = ps.type[i] == kParticleFluid;
-    const ParticleView view{ps.size(), &ps.pos[0].c[0], &ps.pos[0].c[1], 2, ps.rho.data(), p.data(), fluid.data(), 1,
-                            float(sim.constants().mass)};
+    const ParticleSetView view(ps, p, float(sim.constants().mass));
     const double h = sim.constants().h;
-    const GaugeIndex index(view, sim.scene().physics.kernel, h);
+    const GaugeIndex index(view.view(), sim.scene().physics.kernel, h);
     double s = 0.0;
     int n = 0;
     for (size_t i = 0; i < ps.size(); ++i) {
       const double x = ps.pos[i][0], z = ps.pos[i][1];
-      if (!fluid[i] || x < 2 * h || x > kSloshLength - 2 * h || z < 2 * h || z > kSloshDepth - 0.03 - 2 * h) continue;
+      if (ps.type[i] != kParticleFluid || x < 2 * h || x > kSloshLength - 2 * h || z < 2 * h || z > kSloshDepth - 0.03 - 2 * h) continue;
       const double d = p[i] - index.probePressure(x, z);
       s += d * d, ++n;
     }

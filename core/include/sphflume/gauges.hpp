@@ -23,6 +23,20 @@ struct ParticleView {
   float mass;                 // per particle (the volume is mass / density)
 };
 
+// A ParticleSet (with its pressures, which the caller keeps alive) seen as a ParticleView; it
+// holds the fluid flags the view points to.
+class ParticleSetView {
+ public:
+  ParticleSetView(const ParticleSet<2>& ps, const std::vector<float>& pressure, float mass);
+  ParticleSetView(const ParticleSetView&) = delete;
+  ParticleSetView& operator=(const ParticleSetView&) = delete;
+  const ParticleView& view() const { return view_; }
+
+ private:
+  std::vector<uint8_t> fluid_;
+  ParticleView view_;
+};
+
 // Water level at x: scanning up the vertical line from zMin in steps of h/8, the
 // kernel-interpolated volume fraction c(z) = sum_j V_j W(|r - r_j|) of all particles
 // (fluid and solid) first rises to 1/2 (the bed, or water) and then first drops below 1/2
