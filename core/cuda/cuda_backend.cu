@@ -130,22 +130,12 @@ class CudaBackend final : public Backend<2> {
     StepMaxima m;
     stepStart_ = std::chrono::steady_clock::now();
     if (n_ == 0) return m;
-    if (lastEval_ == 2) {
-      // The corrector's verdict on the cells (copied out at the end of finishStep).
-      if (!countFresh_) SPH_CUDA_CHECK(cudaEventSynchronize(done_));
-      countFresh_ = true;
-      needSort_ = needSort_ || hostMax_->needSort != 0u;
-    }
     // Steps without a sort need no pass before the first evaluation: the last corrector
     // already computed P/rho^2 and checked the state (its faults are kept, not cleared).
-    const bool sort = needSort_ || sortEveryStep_ || lastEval_ != 2;
+    const bool sort = orderStale() || sortEveryStep_;
     SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sort ? sizeof(DeviceMaxima) : offsetof(DeviceMaxima, binFault), stream_));
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[0], stream_));
-    if (sort) {
-      sortAndGather(make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), make_float2(cfg_.domainMax[0], cfg_.domainMax[1]));
-      needSort_ = false;
-      ++sorts_;
-    }
+    if (sort) sortAndGather();
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[1], stream_));
     evaluate<false>(s_.pos, s_.vrp, 0.f);
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[2], stream_));
@@ -155,8 +145,9 @@ class CudaBackend final : public Backend<2> {
     return maximaFromHost();
   }
 
-  // Bin, radix sort (stable, by cell) and gather into cell order.
-  void sortAndGather(float2 dmin, float2 dmax) {
+  // Bin, radix sort (stable, by cell) and gather into cell order; the order is then fresh.
+  void sortAndGather() {
+    const float2 dmin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), dmax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
     binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, grid_, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
     SPH_CUDA_CHECK_LAUNCH("binKernel");
     cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
@@ -172,6 +163,8 @@ class CudaBackend final : public Backend<2> {
     std::swap(s_.meta, metaAlt_);
     std::swap(s_.id, idAlt_);
     binCell_ = keys.Current();
+    needSort_ = false;
+    ++sorts_;
   }
 
   StepMaxima maximaFromHost() const {
@@ -306,20 +299,24 @@ class CudaBackend final : public Backend<2> {
   }
 
  private:
-  // Cell ranges that hold for the current state: sorted at least once, and no particle has
-  // strayed past the keep margin since (the last corrector's flag, consumed here).
-  void ensureBinned() {
+  // Whether the cell order must be rebuilt before the state is read: never sorted since the
+  // upload, or the last corrector found a particle strayed past the keep margin (its flag,
+  // copied out at the end of finishStep, is consumed here).
+  bool orderStale() {
     if (lastEval_ == 2) {
       if (!countFresh_) SPH_CUDA_CHECK(cudaEventSynchronize(done_));
       countFresh_ = true;
       if (hostMax_->needSort) needSort_ = true, hostMax_->needSort = 0u;
     }
-    if (!needSort_ && lastEval_ == 2) return;
+    return needSort_ || lastEval_ != 2;
+  }
+
+  // Cell ranges that hold for the current state (sample() reads through them).
+  void ensureBinned() {
+    if (!orderStale()) return;
     // The bin and gather kernels redo the corrector's fault checks, so clearing them is safe.
     SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
-    sortAndGather(make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), make_float2(cfg_.domainMax[0], cfg_.domainMax[1]));
-    needSort_ = false;
-    ++sorts_;
+    sortAndGather();
   }
 
   template <class K>
