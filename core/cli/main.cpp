@@ -36,7 +36,8 @@ const char* kUsageText =
     "  sphflume check SCENE.json [--set key=value]...\n"
     "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3] [--harmonics G1,G2,G3,...]\n"
     "                  [--scene SCENE.json]\n"
-    "           wave statistics of each column and, with gauges of the scene, Mansard-Funke reflection and\n"
+    "           wave statistics of each column (with the height decay rate H ~ exp(-rate t) when it has\n"
+    "           three whole waves) and, with gauges of the scene, Mansard-Funke reflection and\n"
     "           the second harmonic split into its bound and free waves, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
     "            4 run stopped as unstable (results so far are written), 5 output not writable,\n"
@@ -301,6 +302,12 @@ int analyze(const Args& a) {
     out["columns"][t.columns[c]] = {{"mean", num(s.meanLevel)},       {"mean_height", num(s.meanHeight)},
                                     {"max_height", num(s.maxHeight)}, {"waves", s.waves},
                                     {"min", num(lo)},                 {"max", num(hi)}};
+    if (s.waves >= 3) {  // how fast the heights fall (a standing wave's decay); fitted when the window has the waves
+      const sph::HeightDecay d = sph::heightDecay(time, v, a.from, a.to);
+      out["columns"][t.columns[c]]["decay"] = {{"rate", d.rate},     {"rate_error", d.rateError}, {"period", d.period},
+                                               {"loss_per_period", d.lossPerPeriod}, {"first_height", d.firstHeight},
+                                               {"last_height", d.lastHeight}};
+    }
   }
   if (!a.reflection.empty()) out["reflection"] = reflection(a, t);
   if (!a.harmonics.empty()) out["second_harmonic"] = secondHarmonic(a, t);

@@ -18,6 +18,7 @@
 
 #include "cuda_check.cuh"
 #include "cuda_kernels.cuh"
+#include "sphflume/feature_dispatch.hpp"
 #include "cuda_profile.hpp"
 #include "cuda_sampling.cuh"
 #include "sphflume/cuda_backend.hpp"
@@ -400,21 +401,11 @@ class CudaBackend final : public Backend<2> {
 
   template <bool Second>
   void evaluate(const float2* pos, const float4* vrp, float dt) {
-    if (cfg_.kernel == KernelKind::WendlandC2) {
-      dispatchDelta<WendlandC2<2>, Second>(pos, vrp, dt);
-    } else {
-      dispatchDelta<CubicSpline<2>, Second>(pos, vrp, dt);
-    }
+    dispatchFeatures<2>(cfg_.kernel, cfg_.deltaSph, cfg_.viscosity, [&](auto kernel, auto delta, auto viscosity) {
+      launch<typename decltype(kernel)::type, decltype(delta)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
+    });
   }
-  template <class K, bool Second>
-  void dispatchDelta(const float2* pos, const float4* vrp, float dt) {
-    if (cfg_.deltaSph) {
-      launch<K, true, Second>(pos, vrp, dt);
-    } else {
-      launch<K, false, Second>(pos, vrp, dt);
-    }
-  }
-  template <class K, bool Delta, bool Second>
+  template <class K, bool Delta, ViscosityModel V, bool Second>
   void launch(const float2* pos, const float4* vrp, float dt) {
     const PhysicsParams<2>& p = cfg_.physics;
     EvalArgs<K> a{};
@@ -441,7 +432,7 @@ class CudaBackend final : public Backend<2> {
     a.rhoMin = cfg_.rhoMin;
     a.rhoMax = cfg_.rhoMax;
     a.maxima = dMax_;
-    interactKernel<K, Delta, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
+    interactKernel<K, Delta, V, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
     SPH_CUDA_CHECK_LAUNCH("interactKernel");
   }
 

@@ -184,13 +184,13 @@ struct EvalArgs {
 };
 
 // 4./6. One force evaluation, a thread per particle gathering from its (2 kSplitX + 1) x 3 cell
-// stencil (the CPU backend's loop body, term for term). The candidates that pass the
+// stencil (addPair, the CPU backend's pair body). The candidates that pass the
 // distance cut are first buffered in shared memory, then processed: the pair terms then run
 // about max-neighbours times per warp instead of max-candidates times (3.6x as many).
 // Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is
 // fused in, since it needs only the particle's own rates and the state at t^n, which no
 // thread of this evaluation reads.
-template <class K, bool Delta, bool Second>
+template <class K, bool Delta, ViscosityModel V, bool Second>
 __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interactKernel(const EvalArgs<K> a) {
   // Buffered neighbours: (stencil row << 14) | offset from the row's first candidate, 2 bytes
   // each, so the buffer leaves most of the SM's 256 KB to L1 (which caches the neighbours).
@@ -211,7 +211,7 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
     Rates<2> out = zeroRates<2>();
     int len = 0;
     unsigned rowBase0 = 0, rowBase1 = 0, rowBase2 = 0;
-    // The CPU's loop body after the distance cut.
+    // The pair body after the distance cut: addPair, as on the CPU.
     auto pair = [&](const float2 pj, const float4 vj4) {
       const Vec<2> rij = ri - toVec(pj);
       const float r2 = dot(rij, rij);
@@ -219,14 +219,7 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
       ++count;
       const float F = a.kern.F(sqrtf(r2));
-      const Vec<2> vij = vi - Vec<2>{{vj4.x, vj4.y}};
-      if (!fluidI) {
-        out.drho += boundaryDensityRate(p, rij, F, vij);
-        return;
-      }
-      const float rhoJ = fabsf(vj4.z);
-      addFluidPair(p, rij, r2, F, vij, rhoI, rhoJ, pTermI, vj4.w, out);
-      if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
+      addPair<2, Delta, V>(p, fluidI, fluidJ, rij, r2, F, vi - Vec<2>{{vj4.x, vj4.y}}, rhoI, fabsf(vj4.z), pTermI, vj4.w, out);
     };
     auto decode = [&](unsigned e) {
       const unsigned row = e >> 14, off = e & 0x3fffu;

@@ -9,6 +9,7 @@
 
 #include "sphflume/backend.hpp"
 #include "sphflume/cell_list.hpp"
+#include "sphflume/feature_dispatch.hpp"
 
 namespace sph {
 
@@ -137,22 +138,12 @@ class CpuBackend final : public Backend<D> {
 
   template <Pass P>
   void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
-    if (cfg_.kernel == KernelKind::WendlandC2) {
-      dispatchDelta<WendlandC2<D>, P>(r, v, rho, m);
-    } else {
-      dispatchDelta<CubicSpline<D>, P>(r, v, rho, m);
-    }
-  }
-  template <class K, Pass P>
-  void dispatchDelta(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
-    if (cfg_.deltaSph) {
-      interact<K, true, P>(r, v, rho, m);
-    } else {
-      interact<K, false, P>(r, v, rho, m);
-    }
+    dispatchFeatures<D>(cfg_.kernel, cfg_.deltaSph, cfg_.viscosity, [&](auto kernel, auto delta, auto viscosity) {
+      interact<typename decltype(kernel)::type, decltype(delta)::value, decltype(viscosity)::value, P>(r, v, rho, m);
+    });
   }
 
-  template <class K, bool Delta, Pass P>
+  template <class K, bool Delta, ViscosityModel V, Pass P>
   void interact(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
     const PhysicsParams<D> p = cfg_.physics;
     const K kernel = K::make(p.h);
@@ -196,13 +187,7 @@ class CpuBackend final : public Backend<D> {
           const bool fluidJ = type_[j] == kParticleFluid;
           ++count;
           const float F = kernel.F(std::sqrt(r2));
-          const Vec<D> vij = vi - v[j];
-          if (!fluidI) {
-            out.drho += boundaryDensityRate(p, rij, F, vij);
-            return;
-          }
-          addFluidPair(p, rij, r2, F, vij, rhoI, rho[j], pTerm_[i], pTerm_[j], out);
-          if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rho[j]);
+          addPair<D, Delta, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], out);
         };
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());

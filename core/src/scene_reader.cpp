@@ -225,7 +225,14 @@ void readPhysics(FieldReader& r, Scene& sc) {
   } else {
     p.c0Coefficient = r.positive("c0_coefficient", p.c0Coefficient);
   }
+  p.viscosity = r.choice("viscosity", "artificial", {"artificial", "laminar"}) == "laminar" ? ViscosityModel::Laminar
+                                                                                           : ViscosityModel::Artificial;
+  if (p.viscosity == ViscosityModel::Laminar && r.has("alpha"))
+    sc.warnings.push_back(r.at("alpha") + " is not used: physics.viscosity is 'laminar' (it takes physics.nu)");
+  if (p.viscosity == ViscosityModel::Artificial && r.has("nu"))
+    sc.warnings.push_back(r.at("nu") + " is not used: physics.viscosity is 'artificial' (it takes physics.alpha)");
   p.alpha = r.inRange("alpha", p.alpha, 0.0, 1.0, "artificial viscosity is usually 0.01-0.1");
+  p.nu = r.inRange("nu", p.nu, 0.0, 1.0, "the kinematic viscosity in m^2/s; water is 1e-6");
   if (r.has("delta_sph")) {
     FieldReader d(r.raw("delta_sph"), r.at("delta_sph"));
     p.deltaSph = d.boolean("enabled", true);

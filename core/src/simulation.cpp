@@ -19,11 +19,13 @@ BackendConfig<2> backendConfig(const Scene& sc, const RunConstants& k, const Par
   p.eta2 = float(0.01 * k.h * k.h);
   p.mass = float(k.mass);
   p.alpha = float(sc.physics.alpha);
+  p.nu4 = float(4.0 * sc.physics.nu);
   p.deltaHC0x2 = float(2.0 * sc.physics.deltaCoefficient * k.h * k.c0);
   p.gravity = {0.f, float(-sc.physics.gravity)};
   p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
   c.kernel = sc.physics.kernel;
   c.deltaSph = sc.physics.deltaSph;
+  c.viscosity = sc.physics.viscosity;
   // Fluid may come as close to a wall as its first layer of boundary particles, dp/2 outside
   // the domain; beyond that it has gone through the wall.
   const double margin = 0.5 * sc.dp;
@@ -143,6 +145,8 @@ void Simulation::step(double target) {
   if (m.fault != Fault::None) fail(m);
   double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
   if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+  if (scene_.physics.viscosity == ViscosityModel::Laminar && scene_.physics.nu > 0.0)
+    dt = std::min(dt, 0.125 * h * h / scene_.physics.nu);  // explicit diffusion limit (Morris et al. 1997)
   const double left = std::min(target, nextSample_) - time_;
   if (left <= dt) {
     dt = left;

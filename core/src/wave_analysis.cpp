@@ -40,39 +40,76 @@ std::complex<double> harmonicFit(const std::vector<double>& t, const std::vector
 
 }  // namespace
 
-WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
-  WaveStatistics s;
+std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
+                                                double t1, double& meanLevel, int& samples) {
   std::vector<double> tt, z;
   for (size_t i = 0; i < t.size() && i < level.size(); ++i)
     if (inWindow(t[i], t0, t1) && std::isfinite(level[i])) tt.push_back(t[i]), z.push_back(level[i]);
-  s.samples = int(z.size());
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  s.meanHeight = s.maxHeight = nan;
-  if (z.empty()) {
-    s.meanLevel = nan;
-    return s;
-  }
-  for (double v : z) s.meanLevel += v;
-  s.meanLevel /= double(z.size());
-  double sum = 0.0, hi = -INFINITY, lo = INFINITY;
+  samples = int(z.size());
+  meanLevel = std::numeric_limits<double>::quiet_NaN();
+  std::vector<IndividualWave> waves;
+  if (z.empty()) return waves;
+  meanLevel = 0.0;
+  for (double v : z) meanLevel += v;
+  meanLevel /= double(z.size());
+  double hi = -INFINITY, lo = INFINITY, start = 0.0;
   bool started = false;
   for (size_t i = 1; i < z.size(); ++i) {
-    const bool upCrossing = z[i - 1] < s.meanLevel && z[i] >= s.meanLevel;
-    if (upCrossing) {
-      if (started) {
-        const double H = hi - lo;
-        sum += H;
-        s.maxHeight = s.waves == 0 ? H : std::max(s.maxHeight, H);
-        ++s.waves;
-      }
+    if (z[i - 1] < meanLevel && z[i] >= meanLevel) {
+      const double crossing = tt[i - 1] + (tt[i] - tt[i - 1]) * (meanLevel - z[i - 1]) / (z[i] - z[i - 1]);
+      if (started) waves.push_back({start, crossing, hi - lo});
       started = true;
+      start = crossing;
       hi = -INFINITY, lo = INFINITY;
     }
     hi = std::max(hi, z[i]);
     lo = std::min(lo, z[i]);
   }
-  if (s.waves > 0) s.meanHeight = sum / s.waves;
+  return waves;
+}
+
+WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
+  WaveStatistics s;
+  const std::vector<IndividualWave> waves = zeroUpCrossingWaves(t, level, t0, t1, s.meanLevel, s.samples);
+  s.meanHeight = s.maxHeight = std::numeric_limits<double>::quiet_NaN();
+  s.waves = int(waves.size());
+  if (waves.empty()) return s;
+  double sum = 0.0;
+  s.maxHeight = 0.0;
+  for (const IndividualWave& w : waves) sum += w.height, s.maxHeight = std::max(s.maxHeight, w.height);
+  s.meanHeight = sum / double(waves.size());
   return s;
+}
+
+HeightDecay heightDecay(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
+  HeightDecay d;
+  double mean = 0.0;
+  int samples = 0;
+  const std::vector<IndividualWave> waves = zeroUpCrossingWaves(t, level, t0, t1, mean, samples);
+  d.waves = int(waves.size());
+  if (waves.size() < 3) throw std::invalid_argument("height decay: fewer than three whole waves in the window");
+  // Least squares of ln H = a - rate * t over the waves' mid-times.
+  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
+  const double n = double(waves.size());
+  for (const IndividualWave& w : waves) {
+    if (!(w.height > 0.0)) throw std::invalid_argument("height decay: a wave of zero height in the window");
+    const double tm = 0.5 * (w.start + w.end), y = std::log(w.height);
+    st += tm, sy += y, stt += tm * tm, sty += tm * y;
+  }
+  const double slope = (n * sty - st * sy) / (n * stt - st * st);
+  double residual2 = 0.0;
+  for (const IndividualWave& w : waves) {
+    const double tm = 0.5 * (w.start + w.end);
+    const double r = std::log(w.height) - ((sy - slope * st) / n + slope * tm);
+    residual2 += r * r;
+  }
+  d.rate = -slope;
+  d.rateError = std::sqrt(residual2 / std::max(1.0, n - 2.0) / (stt - st * st / n));
+  d.period = (waves.back().end - waves.front().start) / n;
+  d.lossPerPeriod = 1.0 - std::exp(-d.rate * d.period);
+  d.firstHeight = waves.front().height;
+  d.lastHeight = waves.back().height;
+  return d;
 }
 
 double harmonicAmplitude(const std::vector<double>& t, const std::vector<double>& level, double period, int n, double t0,

@@ -18,6 +18,7 @@ struct BackendConfig {
   PhysicsParams<D> physics;
   KernelKind kernel;
   bool deltaSph;
+  ViscosityModel viscosity;
   CellGrid<D> grid;
   Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
   float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)

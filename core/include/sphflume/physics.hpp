@@ -12,6 +12,12 @@ constexpr int kParticleFluid = 0;
 constexpr int kParticleFixed = 1;
 constexpr int kParticleMoving = 2;
 
+// How momentum diffuses between particles. Artificial: Monaghan's Pi_ij between every pair
+// (alpha), the seed's scheme. Laminar: a physical kinematic viscosity nu between fluid
+// particles (Lo & Shao 2002, as DualSPHysics' laminar term), walls free-slip: a wave's real bed
+// layer is millimetres thick, far below any dp a flume can afford.
+enum class ViscosityModel { Artificial, Laminar };
+
 // Constants of one run, precomputed so the inner loops only multiply.
 template <int D>
 struct PhysicsParams {
@@ -21,7 +27,8 @@ struct PhysicsParams {
   float h;
   float eta2;        // 0.01 h^2, keeps mu_ij finite
   float mass;        // rho0 dp^D, the same for every particle
-  float alpha;       // artificial viscosity coefficient
+  float alpha;       // artificial viscosity coefficient; used only by ViscosityModel::Artificial
+  float nu4;         // 4 nu (kinematic viscosity, m^2/s); used only by ViscosityModel::Laminar
   float deltaHC0x2;  // 2 delta h c0 (delta-SPH prefactor); used only when delta-SPH is on
   Vec<D> gravity;
   Vec<D> hydroDensityGradient;  // -rho0 g / c0^2: linearised hydrostatic density change per metre
@@ -68,14 +75,27 @@ SPH_HD float artificialViscosity(const PhysicsParams<D>& p, float vr, float r2, 
   return -p.alpha * p.c0 * mu / rhoMean;
 }
 
-// Continuity + momentum contribution of neighbour j to fluid particle i.
+// Laminar viscous acceleration of fluid particle i from fluid neighbour j (Lo & Shao 2002):
+// sum_j m_j 4 nu (r_ij . grad_i W_ij) / ((rho_i + rho_j)(r_ij^2 + eta^2)) v_ij, which for a
+// linear velocity field on a lattice is nu times its Laplacian (Morris et al. 1997).
 template <int D>
-SPH_HD void addFluidPair(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
+SPH_HD Vec<D> laminarViscosity(const PhysicsParams<D>& p, float r2, float F, const Vec<D>& vij, float rhoI, float rhoJ) {
+  return (p.mass * p.nu4 * F * r2 / ((rhoI + rhoJ) * (r2 + p.eta2))) * vij;
+}
+
+// Continuity + momentum contribution of neighbour j to fluid particle i.
+template <int D, ViscosityModel V>
+SPH_HD void addFluidPair(const PhysicsParams<D>& p, bool fluidJ, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
                          float rhoI, float rhoJ, float pTermI, float pTermJ, Rates<D>& out) {
   const float vr = dot(vij, rij);
   out.drho += p.mass * vr * F;
-  const float pi = artificialViscosity(p, vr, r2, 0.5f * (rhoI + rhoJ));
-  out.acc += (-p.mass * (pTermI + pTermJ + pi) * F) * rij;
+  if (V == ViscosityModel::Artificial) {
+    const float pi = artificialViscosity(p, vr, r2, 0.5f * (rhoI + rhoJ));
+    out.acc += (-p.mass * (pTermI + pTermJ + pi) * F) * rij;
+  } else {
+    out.acc += (-p.mass * (pTermI + pTermJ) * F) * rij;
+    if (fluidJ) out.acc += laminarViscosity(p, r2, F, vij, rhoI, rhoJ);
+  }
   const float visc = vr / (r2 + p.eta2);
   const float absVisc = visc < 0.f ? -visc : visc;
   out.maxViscTerm = out.maxViscTerm > absVisc ? out.maxViscTerm : absVisc;
@@ -97,6 +117,19 @@ SPH_HD float densityDiffusion(const PhysicsParams<D>& p, const Vec<D>& rij, floa
 template <int D>
 SPH_HD float boundaryDensityRate(const PhysicsParams<D>& p, const Vec<D>& rij, float F, const Vec<D>& vij) {
   return p.mass * dot(vij, rij) * F;
+}
+
+// Everything neighbour j (within 2h, not both boundary) adds to particle i's rates: the one pair
+// body that both backends run, so the CPU and the GPU cannot drift apart.
+template <int D, bool Delta, ViscosityModel V>
+SPH_HD void addPair(const PhysicsParams<D>& p, bool fluidI, bool fluidJ, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
+                    float rhoI, float rhoJ, float pTermI, float pTermJ, Rates<D>& out) {
+  if (!fluidI) {
+    out.drho += boundaryDensityRate(p, rij, F, vij);
+    return;
+  }
+  addFluidPair<D, V>(p, fluidJ, rij, r2, F, vij, rhoI, rhoJ, pTermI, pTermJ, out);
+  if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
 }
 
 // Predictor-corrector (Monaghan 1989): half step to the predicted state ...

@@ -10,6 +10,7 @@
 
 #include "expression.hpp"
 #include "kernels.hpp"
+#include "physics.hpp"
 #include "wave_theory.hpp"
 
 namespace sph {
@@ -91,7 +92,9 @@ struct PhysicsSettings {
   double hOverDp = 1.5;
   double c0 = 0.0;                     // explicit speed of sound, or 0 to use the coefficient
   double c0Coefficient = 20.0;         // c0 = coefficient * sqrt(g * depth)
-  double alpha = 0.01;
+  ViscosityModel viscosity = ViscosityModel::Artificial;
+  double alpha = 0.01;  // artificial viscosity
+  double nu = 1e-6;     // laminar viscosity (m^2/s), water at 20 C
   bool deltaSph = true;
   double deltaCoefficient = 0.1;
   double cfl = 0.2;

@@ -19,6 +19,26 @@ struct WaveStatistics {
 // lowest sample.
 WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
 
+// One wave of a record, from a zero up-crossing of the window's mean level to the next
+// (crossing times interpolated between samples), and its crest-to-trough height.
+struct IndividualWave {
+  double start, end, height;
+};
+std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
+                                                double t1, double& meanLevel, int& samples);
+
+// How fast the waves of a record lose height: H(t) ~ exp(-rate t), fitted to ln H of each
+// whole wave at its mid-time (a standing wave's decay, or a gauge's record of a train that dies
+// out). rateError is the fit's standard error; lossPerPeriod = 1 - exp(-rate * period).
+struct HeightDecay {
+  double rate = 0.0, rateError = 0.0;  // 1/s
+  double period = 0.0;                 // mean duration of the waves (s)
+  double lossPerPeriod = 0.0;
+  double firstHeight = 0.0, lastHeight = 0.0;
+  int waves = 0;
+};
+HeightDecay heightDecay(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
+
 // Amplitude of the component at frequency n/period (n = 1, 2, ...) by a least-squares fit
 // of mean + cos + sin at the first and second harmonics over [t0, t1].
 double harmonicAmplitude(const std::vector<double>& t, const std::vector<double>& level, double period, int n, double t0,
