@@ -206,6 +206,7 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK_LAUNCH("predictKernel");
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[4], stream_));
     evaluate<true>(star_.pos, star_.vrp, dt);
+    if (cfg_.shifting) shift(dt);
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[5], stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaEventRecord(done_, stream_));
@@ -226,6 +227,17 @@ class CudaBackend final : public Backend<2> {
       phases_.stepWallMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stepStart_).count();
       ++phases_.steps;
     }
+  }
+
+  void shift(float dt) {
+    dispatchKernel<2>(cfg_.kernel, [&](auto kernel) {
+      using K = typename decltype(kernel)::type;
+      const PhysicsParams<2>& p = cfg_.physics;
+      shiftKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, dt, cellStart_, s_.pos, s_.vrp,
+                                                            binCell_, keepMargin_, star_.pos, dMax_);
+      SPH_CUDA_CHECK_LAUNCH("shiftKernel");
+    });
+    std::swap(s_.pos, star_.pos);
   }
 
   void damp(float xStart, float xEnd, float strength, float dt) override {
@@ -373,6 +385,7 @@ class CudaBackend final : public Backend<2> {
     idAlt_ = alloc<unsigned>(n);
     acc_ = alloc<float2>(n);
     drho_ = alloc<float>(n);
+    if (cfg_.diffusion == DensityDiffusion::Renormalized) densityGradient_ = alloc<float2>(n);
     for (int b = 0; b < 2; ++b) {
       keys_[b] = alloc<unsigned>(n);
       vals_[b] = alloc<unsigned>(n);
@@ -401,11 +414,11 @@ class CudaBackend final : public Backend<2> {
 
   template <bool Second>
   void evaluate(const float2* pos, const float4* vrp, float dt) {
-    dispatchFeatures<2>(cfg_.kernel, cfg_.deltaSph, cfg_.viscosity, [&](auto kernel, auto delta, auto viscosity) {
-      launch<typename decltype(kernel)::type, decltype(delta)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
+    dispatchFeatures<2>(cfg_.kernel, cfg_.diffusion, cfg_.viscosity, [&](auto kernel, auto diffusion, auto viscosity) {
+      launch<typename decltype(kernel)::type, decltype(diffusion)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
     });
   }
-  template <class K, bool Delta, ViscosityModel V, bool Second>
+  template <class K, DensityDiffusion M, ViscosityModel V, bool Second>
   void launch(const float2* pos, const float4* vrp, float dt) {
     const PhysicsParams<2>& p = cfg_.physics;
     EvalArgs<K> a{};
@@ -417,6 +430,11 @@ class CudaBackend final : public Backend<2> {
     a.cellStart = cellStart_;
     a.pos = pos;
     a.vrp = vrp;
+    if (M == DensityDiffusion::Renormalized) {
+      densityGradientKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, a.kern, a.support2, grid_, p, cellStart_, pos, vrp, densityGradient_);
+      SPH_CUDA_CHECK_LAUNCH("densityGradientKernel");
+      a.densityGradient = densityGradient_;
+    }
     a.acc = acc_;
     a.drho = drho_;
     a.statePos = s_.pos;
@@ -432,7 +450,7 @@ class CudaBackend final : public Backend<2> {
     a.rhoMin = cfg_.rhoMin;
     a.rhoMax = cfg_.rhoMax;
     a.maxima = dMax_;
-    interactKernel<K, Delta, V, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
+    interactKernel<K, M, V, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
     SPH_CUDA_CHECK_LAUNCH("interactKernel");
   }
 
@@ -451,6 +469,7 @@ class CudaBackend final : public Backend<2> {
   unsigned *metaAlt_ = nullptr, *idAlt_ = nullptr;
   float2* acc_ = nullptr;
   float* drho_ = nullptr;
+  float2* densityGradient_ = nullptr;  // DensityDiffusion::Renormalized only
   unsigned* keys_[2] = {nullptr, nullptr};
   unsigned* vals_[2] = {nullptr, nullptr};
   unsigned* cellStart_ = nullptr;

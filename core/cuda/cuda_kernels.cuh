@@ -163,6 +163,7 @@ struct EvalArgs {
   const unsigned* cellStart;
   const float2* pos;  // the state evaluated (t^n, or the predicted state)
   const float4* vrp;
+  const float2* densityGradient;  // of the state evaluated; DensityDiffusion::Renormalized only
   // evaluation 1: rates out
   float2* acc;
   float* drho;
@@ -190,7 +191,7 @@ struct EvalArgs {
 // Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is
 // fused in, since it needs only the particle's own rates and the state at t^n, which no
 // thread of this evaluation reads.
-template <class K, bool Delta, ViscosityModel V, bool Second>
+template <class K, DensityDiffusion M, ViscosityModel V, bool Second>
 __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interactKernel(const EvalArgs<K> a) {
   // Buffered neighbours: (stencil row << 14) | offset from the row's first candidate, 2 bytes
   // each, so the buffer leaves most of the SM's 256 KB to L1 (which caches the neighbours).
@@ -212,14 +213,16 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
     int len = 0;
     unsigned rowBase0 = 0, rowBase1 = 0, rowBase2 = 0;
     // The pair body after the distance cut: addPair, as on the CPU.
-    auto pair = [&](const float2 pj, const float4 vj4) {
+    const Vec<2> gradI = M == DensityDiffusion::Renormalized && fluidI ? toVec(a.densityGradient[i]) : zeroVec<2>();
+    auto pair = [&](unsigned j, const float2 pj, const float4 vj4) {
       const Vec<2> rij = ri - toVec(pj);
       const float r2 = dot(rij, rij);
       const bool fluidJ = isFluid(vj4.z);
       if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
       ++count;
       const float F = a.kern.F(sqrtf(r2));
-      addPair<2, Delta, V>(p, fluidI, fluidJ, rij, r2, F, vi - Vec<2>{{vj4.x, vj4.y}}, rhoI, fabsf(vj4.z), pTermI, vj4.w, out);
+      const Vec<2> gradJ = M == DensityDiffusion::Renormalized && fluidJ ? toVec(a.densityGradient[j]) : zeroVec<2>();
+      addPair<2, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - Vec<2>{{vj4.x, vj4.y}}, rhoI, fabsf(vj4.z), pTermI, vj4.w, gradI, gradJ, out);
     };
     auto decode = [&](unsigned e) {
       const unsigned row = e >> 14, off = e & 0x3fffu;
@@ -231,12 +234,12 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
         const unsigned j0 = decode(list[k][tid]), j1 = decode(list[k + 1][tid]);
         const float2 p0 = pos[j0], p1 = pos[j1];
         const float4 v0 = vrp[j0], v1 = vrp[j1];
-        pair(p0, v0);
-        pair(p1, v1);
+        pair(j0, p0, v0);
+        pair(j1, p1, v1);
       }
       if (k < len) {
         const unsigned j = decode(list[k][tid]);
-        pair(pos[j], vrp[j]);
+        pair(j, pos[j], vrp[j]);
       }
       len = 0;
     };
@@ -252,7 +255,7 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
         if (r2 >= a.support2 || static_cast<int>(j) == i) return;
         const unsigned off = j - begin;
         if (off > 0x3fffu) {  // a row longer than 16384 particles (never in practice): no buffering
-          pair(pj, vrp[j]);
+          pair(j, pj, vrp[j]);
           return;
         }
         list[len++][tid] = static_cast<unsigned short>(tag | off);
@@ -322,6 +325,75 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
   }
   commitBlock<kEvalBlock>(fmaxf(maxAcc2, 0.f), fmaxf(maxVisc, 0.f), fmaxf(maxSpeed2, 0.f), count, a.maxima, !Second,
                           Second ? &a.maxima->count2 : &a.maxima->count1);
+}
+
+// 4a./6a. The renormalised density gradient of each fluid particle of the state the next
+// evaluation reads (scenes with DensityDiffusion::Renormalized only), from its fluid
+// neighbours within 2h over the same cell stencil.
+template <class K>
+__global__ void __launch_bounds__(kBlock) densityGradientKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p,
+                                                                const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,
+                                                                const float4* __restrict__ vrp, float2* __restrict__ grad) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const float4 vi = vrp[i];
+  if (!isFluid(vi.z)) return;
+  const Vec<2> ri = toVec(pos[i]);
+  DensityGradientSums sums;
+  int cx, cz, xLo, xHi;
+  grid.coords(ri[0], ri[1], cx, cz);
+  grid.stencilX(cx, xLo, xHi);
+  for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+    if (zz < 0 || zz >= grid.nz) continue;
+    const unsigned end = cellStart[zz * grid.nx + xHi + 1];
+    for (unsigned j = cellStart[zz * grid.nx + xLo]; j < end; ++j) {
+      if (static_cast<int>(j) == i) continue;
+      const float4 vj = vrp[j];
+      if (!isFluid(vj.z)) continue;
+      const Vec<2> rij = ri - toVec(pos[j]);
+      const float r2 = dot(rij, rij);
+      if (r2 >= support2) continue;
+      addDensityGradientPair(p, rij, kern.F(sqrtf(r2)), fabsf(vi.z), fabsf(vj.z), sums);
+    }
+  }
+  grad[i] = toF2(renormalisedDensityGradient(p, sums));
+}
+
+// 7. Particle shifting of the corrected state (scenes with shifting only): the shifted
+// positions go to posOut (the predicted-state buffer, free by now), which then becomes the
+// state; a particle the shift carries past its cell's keep margin asks for a sort.
+template <class K>
+__global__ void __launch_bounds__(kBlock) shiftKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p, float dt,
+                                                      const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,
+                                                      const float4* __restrict__ vrp, const unsigned* __restrict__ binCell,
+                                                      float keepMargin, float2* __restrict__ posOut, DeviceMaxima* m) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const float4 vi = vrp[i];
+  const float2 r0 = pos[i];
+  if (!isFluid(vi.z)) {
+    posOut[i] = r0;
+    return;
+  }
+  const Vec<2> ri = toVec(r0);
+  ConcentrationSums sums;
+  int cx, cz, xLo, xHi;
+  grid.coords(ri[0], ri[1], cx, cz);
+  grid.stencilX(cx, xLo, xHi);
+  for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+    if (zz < 0 || zz >= grid.nz) continue;
+    const unsigned end = cellStart[zz * grid.nx + xHi + 1];
+    for (unsigned j = cellStart[zz * grid.nx + xLo]; j < end; ++j) {
+      if (static_cast<int>(j) == i) continue;
+      const Vec<2> rij = ri - toVec(pos[j]);
+      const float r2 = dot(rij, rij);
+      if (r2 >= support2) continue;
+      addConcentrationPair(p, rij, r2, kern.F(sqrtf(r2)), fabsf(vrp[j].z), sums);
+    }
+  }
+  const Vec<2> r = ri + particleShift(p, sums, sqrtf(vi.x * vi.x + vi.y * vi.y), dt);
+  posOut[i] = toF2(r);
+  if (!grid.keeps(binCell[i], r[0], r[1], keepMargin)) m->needSort = 1u;  // benign race: every writer stores 1
 }
 
 // 5. Predictor to t + dt/2, with P/rho^2 of the predicted state for the second evaluation.

@@ -81,6 +81,7 @@ class CpuBackend final : public Backend<D> {
         correctBoundary(dt, pos_[i], vel_[i], rho_[i], drho_[i], m.delta, m.vel, rho0);
       }
     }
+    if (cfg_.shifting) dispatchKernel<D>(cfg_.kernel, [&](auto kernel) { shiftParticles<typename decltype(kernel)::type>(dt); });
   }
 
   void damp(float xStart, float xEnd, float strength, float dt) override {
@@ -138,12 +139,75 @@ class CpuBackend final : public Backend<D> {
 
   template <Pass P>
   void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
-    dispatchFeatures<D>(cfg_.kernel, cfg_.deltaSph, cfg_.viscosity, [&](auto kernel, auto delta, auto viscosity) {
-      interact<typename decltype(kernel)::type, decltype(delta)::value, decltype(viscosity)::value, P>(r, v, rho, m);
+    dispatchFeatures<D>(cfg_.kernel, cfg_.diffusion, cfg_.viscosity, [&](auto kernel, auto diffusion, auto viscosity) {
+      using K = typename decltype(kernel)::type;
+      if (decltype(diffusion)::value == DensityDiffusion::Renormalized) densityGradients<K, P>(r, rho);
+      interact<K, decltype(diffusion)::value, decltype(viscosity)::value, P>(r, v, rho, m);
     });
   }
 
-  template <class K, bool Delta, ViscosityModel V, Pass P>
+  // Particle shifting (physics.hpp, particleShift) of the corrected state, over the neighbours
+  // recorded this step (they hold every pair within 2h at t + dt); the shifts are computed from
+  // the unshifted positions, then applied together.
+  template <class K>
+  void shiftParticles(float dt) {
+    const PhysicsParams<D> p = cfg_.physics;
+    const K kernel = K::make(p.h);
+    const float support2 = 4.f * p.h * p.h;
+    const long n = long(pos_.size());
+    std::vector<Vec<D>>& shift = posStar_;  // free until the next predictor
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      shift[size_t(i)] = zeroVec<D>();
+      if (type_[i] != kParticleFluid) continue;
+      const Vec<D> ri = pos_[i];
+      ConcentrationSums sums;
+      const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
+      for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) {
+        const unsigned j = list[k];
+        const Vec<D> rij = ri - pos_[j];
+        const float r2 = dot(rij, rij);
+        if (r2 < support2) addConcentrationPair(p, rij, r2, kernel.F(std::sqrt(r2)), rho_[j], sums);
+      }
+      shift[size_t(i)] = particleShift(p, sums, std::sqrt(dot(vel_[i], vel_[i])), dt);
+    }
+#pragma omp parallel for schedule(static) num_threads(threads_)
+    for (long i = 0; i < n; ++i) pos_[i] += shift[size_t(i)];
+  }
+
+  // Each fluid particle's renormalised density gradient (physics.hpp) from its fluid
+  // neighbours within 2h: the candidates of its cells on the first evaluation of a step, the
+  // recorded list on the second.
+  template <class K, Pass P>
+  void densityGradients(const std::vector<Vec<D>>& r, const std::vector<float>& rho) {
+    const PhysicsParams<D> p = cfg_.physics;
+    const K kernel = K::make(p.h);
+    const float support2 = 4.f * p.h * p.h;
+    const long n = long(r.size());
+    gradRho_.resize(size_t(n));
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] != kParticleFluid) continue;
+      const Vec<D> ri = r[i];
+      DensityGradientSums sums;
+      auto add = [&](unsigned j) {
+        if (long(j) == i || type_[j] != kParticleFluid) return;
+        const Vec<D> rij = ri - r[j];
+        const float r2 = dot(rij, rij);
+        if (r2 >= support2) return;
+        addDensityGradientPair(p, rij, kernel.F(std::sqrt(r2)), rho[i], rho[j], sums);
+      };
+      if (P == Pass::RecordNeighbours) {
+        forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, add);
+      } else {
+        const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
+        for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) add(list[k]);
+      }
+      gradRho_[size_t(i)] = renormalisedDensityGradient(p, sums);
+    }
+  }
+
+  template <class K, DensityDiffusion M, ViscosityModel V, Pass P>
   void interact(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
     const PhysicsParams<D> p = cfg_.physics;
     const K kernel = K::make(p.h);
@@ -187,7 +251,13 @@ class CpuBackend final : public Backend<D> {
           const bool fluidJ = type_[j] == kParticleFluid;
           ++count;
           const float F = kernel.F(std::sqrt(r2));
-          addPair<D, Delta, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], out);
+          if (M == DensityDiffusion::Renormalized) {
+            addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], gradRho_[size_t(i)],
+                             gradRho_[j], out);
+          } else {
+            addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], zeroVec<D>(), zeroVec<D>(),
+                             out);
+          }
         };
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
@@ -237,6 +307,7 @@ class CpuBackend final : public Backend<D> {
   BackendConfig<D> cfg_;
   int threads_;
   std::vector<Vec<D>> pos_, vel_, posStar_, velStar_, acc_;
+  std::vector<Vec<D>> gradRho_;  // renormalised density gradients (DensityDiffusion::Renormalized only)
   std::vector<float> rho_, rhoStar_, drho_, pTerm_;
   std::vector<uint8_t> type_;
   std::vector<uint16_t> part_;

@@ -235,10 +235,19 @@ void readPhysics(FieldReader& r, Scene& sc) {
   p.nu = r.inRange("nu", p.nu, 0.0, 1.0, "the kinematic viscosity in m^2/s; water is 1e-6");
   if (r.has("delta_sph")) {
     FieldReader d(r.raw("delta_sph"), r.at("delta_sph"));
-    p.deltaSph = d.boolean("enabled", true);
+    const bool enabled = d.boolean("enabled", true);
+    const bool renormalized = d.choice("correction", "hydrostatic", {"hydrostatic", "renormalized"}) == "renormalized";
+    p.densityDiffusion = !enabled ? DensityDiffusion::Off : renormalized ? DensityDiffusion::Renormalized : DensityDiffusion::Hydrostatic;
     p.deltaCoefficient = d.inRange("coefficient", p.deltaCoefficient, 0.0, 1.0, "delta-SPH uses 0.1 in most work");
   }
   p.cfl = r.inRange("cfl", p.cfl, 1e-3, 1.0, "the time step is CFL * h / c; 0.1-0.3 is usual");
+  if (r.has("shifting")) {
+    FieldReader sh(r.raw("shifting"), r.at("shifting"));
+    p.shifting = sh.boolean("enabled", true);
+    p.shiftingCoefficient = sh.inRange("coefficient", p.shiftingCoefficient, 0.0, 10.0, "Lind et al. and DualSPHysics use 2");
+    p.shiftingSurfaceDivergence =
+        sh.inRange("surface_divergence", p.shiftingSurfaceDivergence, 0.0, 2.0, "div r is 2 in a full 2-D neighbourhood; 1.5 is usual");
+  }
   p.gravity = r.inRange("gravity", p.gravity, 0.0, 100.0, "gravity in m/s^2 along -z");
   p.rho0 = r.positive("rho0", p.rho0);
 }

@@ -21,11 +21,14 @@ BackendConfig<2> backendConfig(const Scene& sc, const RunConstants& k, const Par
   p.alpha = float(sc.physics.alpha);
   p.nu4 = float(4.0 * sc.physics.nu);
   p.deltaHC0x2 = float(2.0 * sc.physics.deltaCoefficient * k.h * k.c0);
+  p.shiftAH = float(sc.physics.shiftingCoefficient * k.h);
+  p.shiftSurfaceDivergence = float(sc.physics.shiftingSurfaceDivergence);
   p.gravity = {0.f, float(-sc.physics.gravity)};
   p.hydroDensityGradient = {0.f, float(sc.physics.rho0 * sc.physics.gravity / (k.c0 * k.c0))};
   c.kernel = sc.physics.kernel;
-  c.deltaSph = sc.physics.deltaSph;
+  c.diffusion = sc.physics.densityDiffusion;
   c.viscosity = sc.physics.viscosity;
+  c.shifting = sc.physics.shifting;
   // Fluid may come as close to a wall as its first layer of boundary particles, dp/2 outside
   // the domain; beyond that it has gone through the wall.
   const double margin = 0.5 * sc.dp;

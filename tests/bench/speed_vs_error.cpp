@@ -68,16 +68,16 @@ struct Row {
 
 // The settings the options vary, so a baseline row says what it is the baseline of.
 std::string describe(const PhysicsSettings& p) {
-  char text[160];
+  char text[200];
   std::snprintf(text, sizeof text, "baseline: %s h/dp %.3g c0 coefficient %g cfl %g delta-SPH %s",
                 p.kernel == KernelKind::CubicSpline ? "cubic" : "wendland", p.hOverDp, p.c0Coefficient, p.cfl,
-                p.deltaSph ? "on" : "off");
+                p.densityDiffusion == DensityDiffusion::Off ? "off" : p.densityDiffusion == DensityDiffusion::Hydrostatic ? "on" : "renormalized");
   return text;
 }
 
 bool sameOptions(const PhysicsSettings& a, const PhysicsSettings& b) {
   return a.kernel == b.kernel && a.hOverDp == b.hOverDp && a.c0Coefficient == b.c0Coefficient && a.cfl == b.cfl &&
-         a.deltaSph == b.deltaSph;
+         a.densityDiffusion == b.densityDiffusion && a.viscosity == b.viscosity && a.alpha == b.alpha && a.nu == b.nu;
 }
 
 Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::string& option) {

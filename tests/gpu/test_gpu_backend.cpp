@@ -176,6 +176,16 @@ TEST(GpuParity, DamBreak300Steps) {
   stepSideBySide(loadScene("dam_break"), 300, 0.0);
 }
 
+// The wave options (issue 10) together: laminar viscosity, renormalised delta-SPH and particle
+// shifting, each a code path of its own on both backends.
+TEST(GpuParity, DamBreakLaminarRenormalizedShifting300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("dam_break", {parseOverride("physics.viscosity=laminar"), parseOverride("physics.nu=1e-4"),
+                                         parseOverride("physics.delta_sph.correction=renormalized"),
+                                         parseOverride("physics.shifting={\"enabled\": true}")}),
+                 300, 0.0);
+}
+
 TEST(GpuParity, DamBreakShakenTank300Steps) {
   SKIP_WITHOUT_GPU();
   // The tank moves sideways 2 mm at 2 Hz: the moving-boundary path of predictor and corrector.

@@ -17,8 +17,9 @@ template <int D>
 struct BackendConfig {
   PhysicsParams<D> physics;
   KernelKind kernel;
-  bool deltaSph;
+  DensityDiffusion diffusion;
   ViscosityModel viscosity;
+  bool shifting;  // particle shifting after each corrector (physics.hpp, particleShift)
   CellGrid<D> grid;
   Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
   float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)
@@ -65,7 +66,8 @@ class Backend {
 
   // Bins the particles into cells and evaluates the rates at the current state.
   virtual StepMaxima beginStep() = 0;
-  // Predictor (moving parts to their t + dt/2 pose), second evaluation, corrector (to t + dt).
+  // Predictor (moving parts to their t + dt/2 pose), second evaluation, corrector (to t + dt),
+  // then the particle shift where the configuration asks for it.
   virtual void finishStep(float dt, const std::vector<PartMotion<D>>& toHalf, const std::vector<PartMotion<D>>& toEnd) = 0;
 
   // Relaxes fluid velocities across a damping zone (dampingFactor); only scenes with

@@ -1,6 +1,6 @@
 #pragma once
 // The one place that turns a run's physics switches into compile-time choices: the force loops
-// of both backends are templates on the kernel, delta-SPH and the viscosity model, so a scene
+// of both backends are templates on the kernel, the density diffusion and the viscosity model, so a scene
 // runs exactly the loop a build without the features it does not use would have.
 #include <type_traits>
 
@@ -16,10 +16,22 @@ struct TypeTag {
 
 template <ViscosityModel V>
 using ViscosityTag = std::integral_constant<ViscosityModel, V>;
+template <DensityDiffusion M>
+using DiffusionTag = std::integral_constant<DensityDiffusion, M>;
 
-// Calls f(TypeTag<Kernel>{}, std::bool_constant<delta>{}, ViscosityTag<model>{}).
+// Calls f(TypeTag<Kernel>{}) for the kernel of that kind.
 template <int D, class F>
-void dispatchFeatures(KernelKind kernel, bool delta, ViscosityModel viscosity, F&& f) {
+void dispatchKernel(KernelKind kernel, F&& f) {
+  if (kernel == KernelKind::WendlandC2) {
+    f(TypeTag<WendlandC2<D>>{});
+  } else {
+    f(TypeTag<CubicSpline<D>>{});
+  }
+}
+
+// Calls f(TypeTag<Kernel>{}, DiffusionTag<diffusion>{}, ViscosityTag<viscosity>{}).
+template <int D, class F>
+void dispatchFeatures(KernelKind kernel, DensityDiffusion diffusion, ViscosityModel viscosity, F&& f) {
   auto withViscosity = [&](auto k, auto d) {
     if (viscosity == ViscosityModel::Laminar) {
       f(k, d, ViscosityTag<ViscosityModel::Laminar>{});
@@ -28,17 +40,15 @@ void dispatchFeatures(KernelKind kernel, bool delta, ViscosityModel viscosity, F
     }
   };
   auto withDelta = [&](auto k) {
-    if (delta) {
-      withViscosity(k, std::true_type{});
+    if (diffusion == DensityDiffusion::Renormalized) {
+      withViscosity(k, DiffusionTag<DensityDiffusion::Renormalized>{});
+    } else if (diffusion == DensityDiffusion::Hydrostatic) {
+      withViscosity(k, DiffusionTag<DensityDiffusion::Hydrostatic>{});
     } else {
-      withViscosity(k, std::false_type{});
+      withViscosity(k, DiffusionTag<DensityDiffusion::Off>{});
     }
   };
-  if (kernel == KernelKind::WendlandC2) {
-    withDelta(TypeTag<WendlandC2<D>>{});
-  } else {
-    withDelta(TypeTag<CubicSpline<D>>{});
-  }
+  dispatchKernel<D>(kernel, withDelta);
 }
 
 }  // namespace sph

@@ -30,6 +30,8 @@ struct PhysicsParams {
   float alpha;       // artificial viscosity coefficient; used only by ViscosityModel::Artificial
   float nu4;         // 4 nu (kinematic viscosity, m^2/s); used only by ViscosityModel::Laminar
   float deltaHC0x2;  // 2 delta h c0 (delta-SPH prefactor); used only when delta-SPH is on
+  float shiftAH;     // A h, the shifting coefficient times h; used only when shifting is on
+  float shiftSurfaceDivergence;  // div r below which a particle is at the free surface (shifting)
   Vec<D> gravity;
   Vec<D> hydroDensityGradient;  // -rho0 g / c0^2: linearised hydrostatic density change per metre
 };
@@ -101,15 +103,55 @@ SPH_HD void addFluidPair(const PhysicsParams<D>& p, bool fluidJ, const Vec<D>& r
   out.maxViscTerm = out.maxViscTerm > absVisc ? out.maxViscTerm : absVisc;
 }
 
-// Delta-SPH density diffusion between two fluid particles (Molteni & Colagrossi 2009) with the
-// hydrostatic part removed (Fourtakas et al. 2019). The hydrostatic density difference
-// rho_j^H - rho_i^H = rho0 [(1 + rho0 g z_ij / B)^(1/7) - 1] is linearised to
-// rho0 g z_ij / c0^2: over |z_ij| <= 2h the neglected term is ~1e-6 of rho0.
-template <int D>
-SPH_HD float densityDiffusion(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, float rhoI,
-                              float rhoJ) {
-  const float hydro = dot(p.hydroDensityGradient, rij);  // rho_j^H - rho_i^H
-  const float psi = rhoJ - rhoI - hydro;
+// Which density diffusion (delta-SPH) a run uses. Hydrostatic: Molteni & Colagrossi (2009)
+// with the hydrostatic part removed (Fourtakas et al. 2019), as DualSPHysics. Renormalized:
+// the linear part of the density field removed through each particle's renormalised density
+// gradient (Antuono et al. 2010, 2012), so the term vanishes for any linear field, also where
+// the kernel is cut by the free surface; there the hydrostatic version draws the wave's
+// dynamic pressure gradient through the surface every step, at a rate that does not shrink
+// with dp (tests/bench/NOTES.md, the standing wave).
+enum class DensityDiffusion { Off, Hydrostatic, Renormalized };
+
+// Sums over fluid neighbours for the renormalised density gradient of particle i:
+// M = sum_j V_j (r_j - r_i) (x) grad_i W_ij (symmetric) and g = sum_j (rho_j - rho_i) grad_i W_ij V_j,
+// so that G_i = M^-1 g is exact for a linear density field, whatever the neighbourhood's shape.
+struct DensityGradientSums {
+  float m00 = 0.f, m01 = 0.f, m11 = 0.f, g0 = 0.f, g1 = 0.f;
+};
+
+SPH_HD void addDensityGradientPair(const PhysicsParams<2>& p, const Vec<2>& rij, float F, float rhoI, float rhoJ,
+                                   DensityGradientSums& s) {
+  const float vF = -F * p.mass / rhoJ;  // V_j |F| > 0
+  s.m00 += vF * rij[0] * rij[0];
+  s.m01 += vF * rij[0] * rij[1];
+  s.m11 += vF * rij[1] * rij[1];
+  const float d = -(rhoJ - rhoI) * vF;
+  s.g0 += d * rij[0];
+  s.g1 += d * rij[1];
+}
+
+// Below this determinant of M (1 in a full neighbourhood, about 0.5 at a flat free surface) a
+// particle has too few neighbours on too few sides (spray): its gradient falls back to the
+// hydrostatic one, the Hydrostatic scheme's assumption.
+constexpr float kMinRenormalisationDeterminant = 0.05f;
+
+SPH_HD Vec<2> renormalisedDensityGradient(const PhysicsParams<2>& p, const DensityGradientSums& s) {
+  const float det = s.m00 * s.m11 - s.m01 * s.m01;
+  if (!(det > kMinRenormalisationDeterminant)) return -1.f * p.hydroDensityGradient;
+  const float inv = 1.f / det;
+  return Vec<2>{{(s.m11 * s.g0 - s.m01 * s.g1) * inv, (s.m00 * s.g1 - s.m01 * s.g0) * inv}};
+}
+
+// Delta-SPH density diffusion between two fluid particles: 2 delta h c0 sum_j psi_ij
+// (r_ji . grad_i W_ij) / (r_ij^2 + eta^2) V_j, psi_ij = rho_j - rho_i minus the part a linear
+// field explains. Hydrostatic: the hydrostatic difference rho_j^H - rho_i^H =
+// rho0 [(1 + rho0 g z_ij / B)^(1/7) - 1] linearised to rho0 g z_ij / c0^2 (over |z_ij| <= 2h the
+// neglected term is ~1e-6 of rho0). Renormalized: (G_i + G_j) / 2 . (r_j - r_i).
+template <int D, DensityDiffusion M>
+SPH_HD float densityDiffusion(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, float rhoI, float rhoJ,
+                              const Vec<D>& gradI, const Vec<D>& gradJ) {
+  const float linear = M == DensityDiffusion::Renormalized ? -0.5f * dot(gradI + gradJ, rij) : dot(p.hydroDensityGradient, rij);
+  const float psi = rhoJ - rhoI - linear;
   return -p.deltaHC0x2 * psi * F * r2 / (r2 + p.eta2) * (p.mass / rhoJ);
 }
 
@@ -120,16 +162,17 @@ SPH_HD float boundaryDensityRate(const PhysicsParams<D>& p, const Vec<D>& rij, f
 }
 
 // Everything neighbour j (within 2h, not both boundary) adds to particle i's rates: the one pair
-// body that both backends run, so the CPU and the GPU cannot drift apart.
-template <int D, bool Delta, ViscosityModel V>
+// body that both backends run, so the CPU and the GPU cannot drift apart. gradI and gradJ are
+// the renormalised density gradients (read only by DensityDiffusion::Renormalized).
+template <int D, DensityDiffusion M, ViscosityModel V>
 SPH_HD void addPair(const PhysicsParams<D>& p, bool fluidI, bool fluidJ, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
-                    float rhoI, float rhoJ, float pTermI, float pTermJ, Rates<D>& out) {
+                    float rhoI, float rhoJ, float pTermI, float pTermJ, const Vec<D>& gradI, const Vec<D>& gradJ, Rates<D>& out) {
   if (!fluidI) {
     out.drho += boundaryDensityRate(p, rij, F, vij);
     return;
   }
   addFluidPair<D, V>(p, fluidJ, rij, r2, F, vij, rhoI, rhoJ, pTermI, pTermJ, out);
-  if (Delta && fluidJ) out.drho += densityDiffusion(p, rij, r2, F, rhoI, rhoJ);
+  if (M != DensityDiffusion::Off && fluidJ) out.drho += densityDiffusion<D, M>(p, rij, r2, F, rhoI, rhoJ, gradI, gradJ);
 }
 
 // Predictor-corrector (Monaghan 1989): half step to the predicted state ...
@@ -158,6 +201,43 @@ SPH_HD float dampingFactor(float x, float xStart, float invLength, float strengt
   if (xi <= 0.f) return 1.f;
   xi = xi > 1.f ? 1.f : xi;
   return expf(-strength * xi * xi * dt);
+}
+
+// Particle shifting (Lind et al. 2012, Fick's law as in DualSPHysics): after each step a fluid
+// particle moves by dr = -A h |v| dt grad C down the gradient of the particle concentration
+// C = sum_j V_j W_ij (every neighbour, walls included), which keeps the particles evenly spread
+// instead of letting them cluster along streamlines; that disorder turns wave energy into
+// particle-scale noise that the viscosity then removes. Where the kernel is cut by the free
+// surface (div r = -sum_j V_j r_ij . grad_i W_ij below a threshold, 2 in a full 2-D
+// neighbourhood) grad C points into the water, so only the part of dr along the surface is kept;
+// the surface's normal comes from the renormalised concentration gradient M^-1 grad C.
+struct ConcentrationSums {
+  float gx = 0.f, gz = 0.f;                  // grad C
+  float m00 = 0.f, m01 = 0.f, m11 = 0.f;     // M, as for the renormalised density gradient
+  float divergence = 0.f;                    // div r
+};
+
+SPH_HD void addConcentrationPair(const PhysicsParams<2>& p, const Vec<2>& rij, float r2, float F, float rhoJ, ConcentrationSums& s) {
+  const float v = p.mass / rhoJ;
+  s.gx += v * F * rij[0];
+  s.gz += v * F * rij[1];
+  const float vF = -F * v;
+  s.m00 += vF * rij[0] * rij[0];
+  s.m01 += vF * rij[0] * rij[1];
+  s.m11 += vF * rij[1] * rij[1];
+  s.divergence += vF * r2;
+}
+
+SPH_HD Vec<2> particleShift(const PhysicsParams<2>& p, const ConcentrationSums& s, float speed, float dt) {
+  const float d = -p.shiftAH * speed * dt;
+  const Vec<2> shift{{d * s.gx, d * s.gz}};
+  if (s.divergence >= p.shiftSurfaceDivergence) return shift;
+  const float det = s.m00 * s.m11 - s.m01 * s.m01;
+  Vec<2> n{{s.gx, s.gz}};  // into the water
+  if (det > kMinRenormalisationDeterminant) n = Vec<2>{{s.m11 * s.gx - s.m01 * s.gz, s.m00 * s.gz - s.m01 * s.gx}};
+  const float n2 = dot(n, n);
+  if (!(n2 > 0.f)) return zeroVec<2>();  // no neighbour: spray stays where it is
+  return shift - (dot(shift, n) / n2) * n;
 }
 
 // Boundary density never drops below rho0: a wall must not suck fluid into itself.

@@ -95,9 +95,13 @@ struct PhysicsSettings {
   ViscosityModel viscosity = ViscosityModel::Artificial;
   double alpha = 0.01;  // artificial viscosity
   double nu = 1e-6;     // laminar viscosity (m^2/s), water at 20 C
-  bool deltaSph = true;
+  DensityDiffusion densityDiffusion = DensityDiffusion::Hydrostatic;  // delta-SPH
   double deltaCoefficient = 0.1;
   double cfl = 0.2;
+  // Particle shifting (physics.hpp, particleShift): off by default, as in the seed's scheme.
+  bool shifting = false;
+  double shiftingCoefficient = 2.0;        // A of dr = -A h |v| dt grad C (Lind et al. 2012; DualSPHysics uses 2)
+  double shiftingSurfaceDivergence = 1.5;  // div r below which a particle counts as free surface (2 inside, 2-D)
   double gravity = 9.81;  // acting along -z
   double rho0 = 1000.0;
 };

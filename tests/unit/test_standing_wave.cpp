@@ -1,0 +1,67 @@
+// The standing-wave diagnostic of wave-height loss (issue 10): the first sloshing mode of a
+// 1 m tank with 0.5 m of water (tests/pvbatch/scenes/sloshing.json, a 0.03 m cosine released
+// from rest), at dp = 0.02 m and c0 = 10 sqrt(g d) as the flume scenes, over 8 periods. The
+// waves' heights at x = 0.1 m (near the antinode) are fitted to H ~ exp(-rate t)
+// (sph::heightDecay). tests/bench/standing_wave.py sweeps the options.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sphflume/scene.hpp"
+#include "sphflume/simulation.hpp"
+#include "sphflume/wave_analysis.hpp"
+
+namespace {
+
+using namespace sph;
+
+constexpr double kG = 9.81, kLength = 1.0, kDepth = 0.5;
+const double kWavenumber = M_PI / kLength;
+const double kPeriod = 2.0 * M_PI / std::sqrt(kG * kWavenumber * std::tanh(kWavenumber * kDepth));
+
+HeightDecay standingWaveDecay(const std::vector<std::string>& options) {
+  std::vector<Override> o;
+  for (const std::string& s : {std::string("dp=0.02"), std::string("physics.c0_coefficient=10"),
+                               "run.end_time=" + std::to_string(8 * kPeriod), std::string("run.gauge_interval=0.01")})
+    o.push_back(parseOverride(s));
+  for (const std::string& s : options) o.push_back(parseOverride(s));
+  const Scene sc = readScene(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json", o);
+  Simulation sim(sc, BackendChoice{"cpu", 0});
+  sim.advanceTo(sc.run.endTime);
+  const HeightDecay d = heightDecay(sim.samples().column(0), sim.samples().column("left"), 1.0, sc.run.endTime);
+  std::printf("%-60s rate %.4f +- %.4f 1/s, %.1f %% per period (H %.4f -> %.4f m over %d waves)\n",
+              options.empty() ? "(scene as it is)" : options.back().c_str(), d.rate, d.rateError, 100 * d.lossPerPeriod,
+              d.firstHeight, d.lastHeight, d.waves);
+  return d;
+}
+
+// A physical viscosity adds Lamb's decay 2 nu k^2 to whatever the scheme itself loses (walls
+// free-slip in the laminar model, so no boundary layer adds). nu = 5e-3 m^2/s makes Lamb's
+// part 0.099 1/s, larger than the scheme's own; the bound, 20 % of it, covers the two fits'
+// standard errors (about 0.003 1/s each) and the scheme's dissipation changing a little with
+// the flow it damps.
+TEST(StandingWave, LaminarViscosityAddsLambsDecay) {
+  const double nu = 5e-3;
+  const HeightDecay inviscid = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=0"});
+  const HeightDecay viscous = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=" + std::to_string(nu)});
+  const double lamb = 2.0 * nu * kWavenumber * kWavenumber;
+  std::printf("viscous minus inviscid %.4f 1/s, Lamb 2 nu k^2 = %.4f 1/s\n", viscous.rate - inviscid.rate, lamb);
+  EXPECT_NEAR(viscous.rate - inviscid.rate, lamb, 0.2 * lamb);
+  // Both periods within 5 % of linear theory (the sloshing test's resolution error at this dp).
+  EXPECT_NEAR(viscous.period, kPeriod, 0.05 * kPeriod);
+}
+
+// The scheme's own loss depends on how many neighbours a particle has (Colagrossi et al.
+// 2013): with artificial viscosity off it must fall clearly when h/dp goes from 1.5 to 2.
+// Measured: 0.069 and 0.036 1/s (7.4 and 4.0 % per period); the bound asks for a quarter less.
+TEST(StandingWave, NumericalLossFallsWithMoreNeighbours) {
+  const HeightDecay narrow = standingWaveDecay({"physics.alpha=0"});
+  const HeightDecay wide = standingWaveDecay({"physics.alpha=0", "physics.h_over_dp=2"});
+  EXPECT_GT(narrow.rate, 0.0);
+  EXPECT_LT(wide.rate, 0.75 * narrow.rate);
+}
+
+}  // namespace
