@@ -105,7 +105,7 @@ int check(const sph::Scene& sc) {
             << "  particles " << ps.size() << ": fluid " << ps.countOfType(sph::kParticleFluid) << ", fixed boundary "
             << ps.countOfType(sph::kParticleFixed) << ", moving boundary " << ps.countOfType(sph::kParticleMoving) << "\n"
             << "  dp " << sc.dp << " m, h " << k.h << " m (h/dp " << sc.physics.hOverDp << "), kernel " << kernelName(sc.physics.kernel)
-            << "\n  c0 " << k.c0 << " m/s (still-water depth " << k.depth << " m), B " << k.B << " Pa\n"
+            << "\n  " << sph::schemeDescription(sc.physics) << "\n  c0 " << k.c0 << " m/s (still-water depth " << k.depth << " m), B " << k.B << " Pa\n"
             << "  time step about " << dt << " s at rest, so about " << std::ceil(sc.run.endTime / dt) << " steps to "
             << sc.run.endTime << " s\n"
             << "  memory about " << std::setprecision(3) << bytesPerParticle * double(ps.size()) / 1048576.0 << " MiB on the CPU\n"
@@ -139,6 +139,7 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["dimension"] = 2;
   s["precision"] = "float32";
   s["kernel"] = kernelName(sim.scene().physics.kernel);
+  s["scheme"] = sph::schemeDescription(sim.scene().physics);
   s["dp"] = sim.scene().dp;
   s["h"] = sim.constants().h;
   s["c0"] = sim.constants().c0;

@@ -6,7 +6,7 @@
 namespace sph {
 
 bool cudaUsable(std::string& why) {
-  why = "this build of sphflume has no CUDA backend (nvcc was not found when it was built)";
+  why = "this build of sphflume has no CUDA backend (nvcc was not found when it was built, or it was configured with -DSPHFLUME_WITH_CUDA=OFF)";
   return false;
 }
 

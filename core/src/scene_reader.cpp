@@ -519,6 +519,26 @@ void applyOverride(json& root, const Override& o) {
 
 }  // namespace
 
+std::string schemeDescription(const PhysicsSettings& p) {
+  std::ostringstream s;
+  if (p.viscosity == ViscosityModel::Laminar) {
+    s << "laminar viscosity nu " << p.nu << " m^2/s";
+  } else {
+    s << "artificial viscosity alpha " << p.alpha;
+  }
+  if (p.densityDiffusion == DensityDiffusion::Off) {
+    s << ", no delta-SPH";
+  } else {
+    s << ", delta-SPH " << p.deltaCoefficient << (p.densityDiffusion == DensityDiffusion::Renormalized ? " (renormalized)" : " (hydrostatic)");
+  }
+  if (p.shifting) {
+    s << ", shifting A " << p.shiftingCoefficient << " (free surface below div r " << p.shiftingSurfaceDivergence << ")";
+  } else {
+    s << ", no shifting";
+  }
+  return s.str();
+}
+
 Override parseOverride(const std::string& s) {
   const size_t eq = s.find('=');
   if (eq == std::string::npos || eq == 0) throw SceneError("--set '" + s + "' must have the form key.path=value, e.g. physics.c0=30");

@@ -4,12 +4,15 @@
 //   dam_break  front vs Martin & Moyce (1952), mean |dZ|/Z with the usual +0.175 T shift (§2)
 //   flume      H at gauge L1 (24.6 m, t = 18-28 s) vs the piston's target H, which Biesel's
 //              stroke generates exactly in linear theory (§3)
+//   standing_wave  the fraction of its height a standing wave loses per period
+//              (states/scenes/standing_wave.json over 10 periods, sph::heightDecay): the flume
+//              wave's loss per wavelength in a case that runs in minutes (issue 10)
 // A resolution sweep per case, then the speed-for-accuracy options varied one at a time from
 // the scene's settings. A run that goes unstable is a row with error NaN; a scene the reader
 // rejects (a piston thinner than 2h at a large h/dp) a row with no particles; an option equal
 // to the scene's own setting is not run again, its baseline row stands for it.
 //   speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto]
-//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST]
+//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]
 // Defaults: cpu, one thread. LIST is comma-separated, coarse to fine; --skip-finest drops the
 // last dp of each list.
 #include <algorithm>
@@ -86,6 +89,13 @@ Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::strin
   return readScene(dir + "/" + c.scene + ".json", overrides);
 }
 
+// Ten periods of the first mode (its linear period 1.18 s), the first second left out.
+double standingWaveLoss(Simulation& sim) {
+  sim.advanceTo(12.0);
+  const SampleTable& t = sim.samples();
+  return heightDecay(t.column(0), t.column("left"), 1.0, 12.0).lossPerPeriod;
+}
+
 // option "" is the scene as it is.
 Row runOne(const Scene& sc, const Case& c, const std::string& option, const BackendChoice& choice) {
   Simulation sim(sc, choice);
@@ -131,12 +141,16 @@ std::vector<double> takeFinest(std::vector<double>& dps) {
 
 // Coarse runs first and the finest last, so an interrupted sweep still has every case.
 // --quick: the two coarsest dam-break dp and the coarsest flume dp, options on the dam break only.
-std::vector<Job> plan(const Case& dam, const Case& flume, std::vector<double> damDp, std::vector<double> flumeDp,
-                      bool quick, bool skipFinest) {
+std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std::vector<double> damDp, std::vector<double> flumeDp,
+                      std::vector<double> waveDp, bool quick, bool skipFinest) {
   const char* options[] = {"physics.kernel=cubic",   "physics.h_over_dp=1.2",      "physics.h_over_dp=1.5",
                            "physics.h_over_dp=2.0",  "physics.delta_sph.enabled=false", "physics.c0_coefficient=10",
                            "physics.c0_coefficient=20", "physics.c0_coefficient=40", "physics.cfl=0.1",
                            "physics.cfl=0.3"};
+  // The wave-height remedies of issue 10, on the standing wave.
+  const char* waveOptions[] = {"physics.alpha=0", "physics.h_over_dp=2.0", "physics.viscosity=laminar",
+                               "physics.delta_sph.correction=renormalized", "physics.shifting.enabled=true",
+                               "physics.cfl=0.1"};
   if (quick) {
     damDp.resize(std::min<size_t>(damDp.size(), 2));
     flumeDp.resize(std::min<size_t>(flumeDp.size(), 1));
@@ -147,6 +161,9 @@ std::vector<Job> plan(const Case& dam, const Case& flume, std::vector<double> da
   std::vector<Job> jobs;
   for (double dp : damDp) jobs.push_back({&dam, dp, ""});
   for (double dp : flumeDp) jobs.push_back({&flume, dp, ""});
+  for (double dp : waveDp) jobs.push_back({&wave, dp, ""});
+  if (!quick)
+    for (const char* o : waveOptions) jobs.push_back({&wave, waveDp.back(), o});
   // Options on the dam break at the finest dp before the finest (0.005; 0.01 with --quick),
   // on the flume at its coarsest (0.3): the cheapest flume that still resolves H (H/dp = 5).
   for (const char* o : options) jobs.push_back({&dam, damDp.back(), o});
@@ -163,13 +180,13 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto] "
-                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST]\n");
+                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]\n");
     return 2;
   }
   const std::string dir = argv[1], outPath = argv[2];
   bool quick = false, skipFinest = false;
   BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
-  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.3, 0.2, 0.15};
+  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.3, 0.2, 0.15}, waveDp{0.04, 0.02};
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     const bool hasValue = i + 1 < argc;
@@ -179,6 +196,7 @@ int main(int argc, char** argv) {
     else if (a == "--threads" && hasValue) choice.threads = std::stoi(argv[++i]);
     else if (a == "--dam-dp" && hasValue) damDp = parseList(argv[++i]);
     else if (a == "--flume-dp" && hasValue) flumeDp = parseList(argv[++i]);
+    else if (a == "--wave-dp" && hasValue) waveDp = parseList(argv[++i]);
     else {
       std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
       return 2;
@@ -186,7 +204,8 @@ int main(int argc, char** argv) {
   }
   const Case dam{"dam_break", "dam_break", "mean |Z-Z_MM|/Z_MM", damBreakFrontError};
   const Case flume{"flume", "flume_short", "|H_L1-H|/H", flumeHeightError};
-  const std::vector<Job> jobs = plan(dam, flume, damDp, flumeDp, quick, skipFinest);
+  const Case wave{"standing_wave", "standing_wave", "height lost per period", standingWaveLoss};
+  const std::vector<Job> jobs = plan(dam, flume, wave, damDp, flumeDp, waveDp, quick, skipFinest);
 
   std::ofstream out(outPath);
   if (!out) {

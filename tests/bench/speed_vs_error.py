@@ -3,7 +3,7 @@
 
   speed_vs_error.py [--csv CSV] [--out DIR]
   speed_vs_error.py --run BUILD/tests/bench/speed_vs_error [--backend cpu|cuda|auto] [--threads N]
-                    [--quick] [--skip-finest] [--dam-dp LIST] [--flume-dp LIST] [--out DIR]
+                    [--quick] [--skip-finest] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--out DIR]
 
 With --run it first runs the sweep into DIR/speed_vs_error.csv (on a GPU backend the dp lists
 default to the finer ones of issue 6); then it writes DIR/speed_vs_error.png and
@@ -28,9 +28,10 @@ SCENES = os.path.normpath(os.path.join(HERE, "..", "..", "states", "scenes"))
 CASES = {
     "dam_break": "dam break front vs Martin & Moyce (mean |ΔZ|/Z, T + 0.175)",
     "flume": "flume wave height at L1 vs the target H = 1.5 m (|H − H_target|/H_target)",
+    "standing_wave": "standing wave: fraction of its height lost per period (issue 10)",
 }
 # Issue 6's GPU range; the CPU defaults are in speed_vs_error.cpp.
-GPU_DP = {"dam_break": "0.01,0.005,0.0025,0.00125", "flume": "0.2,0.15,0.1,0.05,0.025"}
+GPU_DP = {"dam_break": "0.01,0.005,0.0025,0.00125", "flume": "0.2,0.15,0.1,0.05,0.025", "standing_wave": "0.04,0.02,0.01,0.005"}
 # An option run whose error differs from its baseline by less than this (relative to the
 # baseline's error, or absolutely) is not told apart from it: one run per point, no repeats,
 # and the dam-break front moves in steps of a particle (dp / a = 0.02 at dp 0.005).
@@ -51,6 +52,7 @@ def parse_args():
     p.add_argument("--skip-finest", action="store_true")
     p.add_argument("--dam-dp")
     p.add_argument("--flume-dp")
+    p.add_argument("--wave-dp")
     return p.parse_args()
 
 
@@ -58,7 +60,7 @@ def run_sweep(args, csv_path):
     cmd = [args.run, SCENES, csv_path, "--backend", args.backend, "--threads", str(args.threads)]
     cmd += ["--quick"] * args.quick + ["--skip-finest"] * args.skip_finest
     gpu = args.backend != "cpu"
-    for case, flag in (("dam_break", "--dam-dp"), ("flume", "--flume-dp")):
+    for case, flag in (("dam_break", "--dam-dp"), ("flume", "--flume-dp"), ("standing_wave", "--wave-dp")):
         dps = getattr(args, flag[2:].replace("-", "_")) or (GPU_DP[case] if gpu else None)
         if dps:
             cmd += [flag, dps]

@@ -4,7 +4,7 @@
   standing_wave.py --sphflume BUILD/core/sphflume [--dp 0.02] [--periods 20] [--threads 1]
                    [--backend cpu] [--cases NAME ...] [--out DIR]
 
-The first sloshing mode of a 1 m tank with 0.5 m of water (tests/pvbatch/scenes/sloshing.json,
+The first sloshing mode of a 1 m tank with 0.5 m of water (states/scenes/standing_wave.json,
 a 0.03 m cosine surface released from rest), run once per case below through `sphflume run`.
 `sphflume analyze` fits H ~ exp(-rate t) to the waves at the left gauge (x = 0.1 m, near the
 antinode). A linear standing wave between free-slip walls loses amplitude at Lamb's rate
@@ -26,9 +26,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-SCENE = os.path.normpath(os.path.join(HERE, "..", "pvbatch", "scenes", "sloshing.json"))
+SCENE = os.path.normpath(os.path.join(HERE, "..", "..", "states", "scenes", "standing_wave.json"))
 LENGTH, DEPTH, GRAVITY = 1.0, 0.5, 9.81
-C0_COEFFICIENT = 10.0  # as the flume scenes
+C0_COEFFICIENT = 10.0  # the scene's, as the flume scenes
 # name: (what it is, overrides)
 CASES = {
     "baseline": ("the seed's scheme: alpha 0.01, h/dp 1.5, delta-SPH (Fourtakas)", []),
@@ -65,8 +65,7 @@ def linear_mode():
 def run_case(args, name, overrides, run_dir):
     k, period = linear_mode()
     cmd = [args.sphflume, "run", SCENE, "--backend", args.backend, "--threads", str(args.threads), "--out", run_dir]
-    for o in [f"dp={args.dp}", f"physics.c0_coefficient={C0_COEFFICIENT}", f"run.end_time={args.periods * period}",
-              "run.gauge_interval=0.01"] + overrides:
+    for o in [f"dp={args.dp}", f"run.end_time={args.periods * period}"] + overrides:
         cmd += ["--set", o]
     print(f"standing_wave: {name}: {' '.join(overrides) or 'the scene as it is'}", file=sys.stderr, flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)

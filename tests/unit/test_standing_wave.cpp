@@ -1,5 +1,5 @@
 // The standing-wave diagnostic of wave-height loss (issue 10): the first sloshing mode of a
-// 1 m tank with 0.5 m of water (tests/pvbatch/scenes/sloshing.json, a 0.03 m cosine released
+// 1 m tank with 0.5 m of water (states/scenes/standing_wave.json, a 0.03 m cosine released
 // from rest), at dp = 0.02 m and c0 = 10 sqrt(g d) as the flume scenes, over 8 periods. The
 // waves' heights at x = 0.1 m (near the antinode) are fitted to H ~ exp(-rate t)
 // (sph::heightDecay). tests/bench/standing_wave.py sweeps the options.
@@ -24,11 +24,9 @@ const double kPeriod = 2.0 * M_PI / std::sqrt(kG * kWavenumber * std::tanh(kWave
 
 HeightDecay standingWaveDecay(const std::vector<std::string>& options) {
   std::vector<Override> o;
-  for (const std::string& s : {std::string("dp=0.02"), std::string("physics.c0_coefficient=10"),
-                               "run.end_time=" + std::to_string(8 * kPeriod), std::string("run.gauge_interval=0.01")})
-    o.push_back(parseOverride(s));
+  o.push_back(parseOverride("run.end_time=" + std::to_string(8 * kPeriod)));
   for (const std::string& s : options) o.push_back(parseOverride(s));
-  const Scene sc = readScene(SPHFLUME_SOURCE "/tests/pvbatch/scenes/sloshing.json", o);
+  const Scene sc = readScene(SPHFLUME_SCENES "/standing_wave.json", o);
   Simulation sim(sc, BackendChoice{"cpu", 0});
   sim.advanceTo(sc.run.endTime);
   const HeightDecay d = heightDecay(sim.samples().column(0), sim.samples().column("left"), 1.0, sc.run.endTime);

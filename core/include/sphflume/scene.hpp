@@ -130,6 +130,10 @@ struct Scene {
   double h() const { return physics.hOverDp * dp; }
 };
 
+// The scheme's switches in words, for check, summary.json and the plugin, e.g.
+// "artificial viscosity alpha 0.01, delta-SPH 0.1 (hydrostatic), no shifting".
+std::string schemeDescription(const PhysicsSettings& physics);
+
 // "a.b.0.c=value": the value is parsed as JSON when it is valid JSON, else taken as a string.
 struct Override {
   std::string path;
