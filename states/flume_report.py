@@ -50,7 +50,7 @@ def parse():
 def scene_overrides(a, scene, variant):
     sets = list(a.set)
     # The piston (solids.1, rest face at x = 2 m) must be at least 2h thick; the scenes make it
-    # 0.25 m, enough down to dp = 0.083 m.
+    # 0.25 m, enough down to dp = 0.0625 m at h = 2 dp.
     with open(os.path.join(SCENES, scene + ".json")) as f:
         spec = json.load(f)
     piston = spec["solids"][1]["box"]

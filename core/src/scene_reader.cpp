@@ -272,6 +272,10 @@ void checkResolution(const Scene& sc) {
     if (s.shape.kind == Shape::Kind::Plate && s.shape.thickness < 2.0 * sc.dp - 1e-9)
       throw SceneError("scene field '" + where + ".plate.thickness' = " + fmt(s.shape.thickness) + " is less than 2 dp = " +
                        fmt(2 * sc.dp) + ": the particle lattice cannot make it watertight. Use a smaller dp or a thicker plate");
+    if (s.shape.kind == Shape::Kind::Plate && s.shape.thickness < 2.0 * h - sc.dp - 1e-9)
+      throw SceneError("scene field '" + where + ".plate.thickness' = " + fmt(s.shape.thickness) + " is less than 2h - dp = " +
+                       fmt(2 * h - sc.dp) + ": the water on its two faces would interact through it. Use a thicker plate or a "
+                       "smaller physics.h_over_dp (now " + fmt(sc.physics.hOverDp) + ")");
     if (s.motion) {
       const Point2 lo = s.shape.boundsMin(), hi = s.shape.boundsMax();
       if (std::min(hi[0] - lo[0], hi[1] - lo[1]) < 2.0 * h - 1e-9)
@@ -375,6 +379,17 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
                               " m: the particle lattice cannot make the plates watertight. Use a smaller dp or thicker plates");
     if (bw.plateHeight < 2.0 * sc.dp - 1e-9)
       b.fail("plate_height", "= " + fmt(bw.plateHeight) + " m is less than 2 dp: refine dp to at most " + fmt(bw.plateHeight / 2.0));
+    // The fluid particles on the two faces of a plate sit thickness + dp apart: closer than the
+    // kernel's reach 2h they would push on each other through the steel.
+    const double reach = 2.0 * sc.h() - sc.dp;
+    if (bw.thickness < reach - 1e-9)
+      b.fail("thickness", "= " + fmt(bw.thickness) + " m is less than 2h - dp = " + fmt(reach) +
+                              " m: the water on the plates' two faces would interact through them. Use thicker plates or a smaller "
+                              "physics.h_over_dp (now " + fmt(sc.physics.hOverDp) + ")");
+    if (bw.plateHeight < reach - 1e-9)
+      b.fail("plate_height", "= " + fmt(bw.plateHeight) + " m is less than 2h - dp = " + fmt(reach) +
+                                 " m: the water above and below each plate would interact through it. Use a smaller physics.h_over_dp "
+                                 "(now " + fmt(sc.physics.hOverDp) + ") or a smaller dp");
     for (size_t k = 0; k < bw.rows.size(); ++k) {
       int plate = 0;
       for (double z = bw.zBottom; z + bw.plateHeight <= bw.zTop + 1e-9; z += bw.plateHeight + bw.gap) {

@@ -115,10 +115,14 @@ std::vector<PartMotion<2>> Simulation::motionBetween(double t0, double t1) const
 }
 
 void Simulation::fail(const StepMaxima& m) {
-  const ParticleSet<2>& ps = particles();
-  const size_t i = size_t(m.faultParticle);
   std::ostringstream s;
   s << "run stopped at t = " << time_ << " s (step " << steps_ << "): ";
+  if (m.faultParticle < 0 || size_t(m.faultParticle) >= particles_.size()) {
+    s << "the backend reported a fault without a valid particle (" << m.faultParticle << "); this is a bug, please report it";
+    throw RunError(s.str());
+  }
+  const ParticleSet<2>& ps = particles();
+  const size_t i = size_t(m.faultParticle);
   const std::string kind = ps.type[i] == kParticleFluid ? "fluid" : "boundary";
   const std::string part = ps.partNames[ps.part[i]];
   switch (m.fault) {
@@ -136,8 +140,7 @@ void Simulation::fail(const StepMaxima& m) {
         << "than weakly compressible SPH allows. Raise physics.c0 (now " << constants_.c0 << " m/s) or lower physics.cfl";
       break;
     case Fault::None:
-      s << "the time step collapsed to " << m.maxAcc << " s. Lower physics.cfl or raise physics.c0";
-      break;
+      s << "no fault";  // fail() is called only with one
   }
   throw RunError(s.str());
 }
@@ -157,9 +160,10 @@ void Simulation::step(double target) {
     dt = 0.5 * left;  // two even steps instead of a sliver
   }
   if (!(dt > 1e-12 * std::max(1.0, h / c0))) {
-    StepMaxima collapsed;
-    collapsed.maxAcc = float(dt);
-    fail(collapsed);
+    std::ostringstream s;  // no particle to name: the step itself is gone
+    s << "run stopped at t = " << time_ << " s (step " << steps_ << "): the time step collapsed to " << dt
+      << " s (largest acceleration " << m.maxAcc << " m/s^2, speed " << m.maxSpeed << " m/s). Lower physics.cfl or raise physics.c0";
+    throw RunError(s.str());
   }
   backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
   for (const DampingZone& z : scene_.damping) backend_->damp(float(z.xStart), float(z.xEnd), float(z.strength), float(dt));

@@ -272,6 +272,7 @@ struct vtkSPHFlumeSource::Internals
     addScalar(fd, "GaugeZMin", this->GaugeZMin);
     addScalar(fd, "GaugeZMax", sc.domainMax[1]);
     addString(fd, "Kernel", kernelName(sc.physics.kernel));
+    addString(fd, "Scheme", sph::schemeDescription(sc.physics));
     addString(fd, "Backend", sim.backend().name());
     addString(fd, "RunStatus", status);
     vtkNew<vtkStringArray> partNames, gaugeNames, probeNames;

@@ -89,3 +89,27 @@ TEST(SceneErrors, OverrideSetsAValue) {
 }
 
 }  // namespace
+
+namespace {
+
+// A wider kernel reaches through a thin plate: fluid on its two faces sits thickness + dp apart.
+TEST(SceneErrors, PlateThinnerThanTheKernelReachIsRejected) {
+  // 0.04 m plate at dp 0.02: fine up to h = 1.5 dp (2h - dp = 0.04), not at h = 2 dp (0.06).
+  expectMessage({"physics.h_over_dp=2", "solids.2.box.min=[0,0.5]", "solids.2.box.max=[0.2,0.6]"},
+                "solids.1 'plate'.plate.thickness' = 0.04 is less than 2h - dp");
+}
+
+// Unknown settings of the wave options name the field; the options themselves are accepted.
+TEST(SceneErrors, WaveOptionsAreChecked) {
+  EXPECT_EQ(messageFor({"physics.viscosity=laminar", "physics.nu=1e-6", "physics.delta_sph.correction=renormalized",
+                        "physics.shifting={\"enabled\": true, \"coefficient\": 2, \"surface_divergence\": 1.5}"}),
+            "(no error)");
+  expectMessage({"physics.viscosity=sticky"}, "physics.viscosity");
+  expectMessage({"physics.nu=-1"}, "physics.nu");
+  expectMessage({"physics.delta_sph.correction=full"}, "physics.delta_sph.correction");
+  expectMessage({"physics.shifting.coefficient=-2"}, "physics.shifting.coefficient");
+  expectMessage({"physics.shifting.surface_divergence=3"}, "physics.shifting.surface_divergence");
+  expectMessage({"physics.shifting.strength=1"}, "physics.shifting");
+}
+
+}  // namespace
