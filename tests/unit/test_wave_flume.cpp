@@ -42,14 +42,29 @@ TEST_F(WaveFlume, GeneratedHeightOneWavelengthFromThePistonMatchesBiesel) {
   EXPECT_NEAR(s.meanHeight, piston().wave.height, 0.05 * piston().wave.height);
 }
 
+// The second harmonic at one gauge is the bound wave plus whatever free second harmonic the
+// piston sheds, the two beating over 2 pi / |2k - k_free| = 13.6 m; so the bound wave is split
+// off by least squares over the gauges h08-L1 (16.6 m, more than a beat) and compared with
+// Stokes. The measured first harmonic is within 5 % of theory (test above) and the bound
+// amplitude scales as H^2, so it carries twice that; the split's fit over a 10 s window and
+// five gauges, another 10 %.
 TEST_F(WaveFlume, SecondHarmonicIsStokesBoundWave) {
   const SampleTable& t = sim_->samples();
-  const double a2 = harmonicAmplitude(t.column(0), t.column("L1"), piston().wave.period, 2, kFrom, kTo);
+  std::vector<std::vector<double>> levels;
+  std::vector<double> x;
+  for (const char* g : {"h08", "h12", "h16", "h20", "L1"})
+    for (const Gauge& gauge : scene_->gauges)
+      if (gauge.name == g) levels.push_back(t.column(g)), x.push_back(gauge.x);
+  WaveParameters doubled = piston().wave;
+  doubled.period *= 0.5;
+  const SecondHarmonicAnalysis s =
+      separateBoundFree(t.column(0), levels, x, wavenumber(piston().wave), wavenumber(doubled), piston().wave.period, kFrom, kTo);
   const double stokes = stokesSecondHarmonic(piston().wave);
-  std::printf("second harmonic at L1 = %.4f m, Stokes second order %.4f m\n", a2, stokes);
-  // The measured first harmonic is within 5 % of theory (test above) and a2 scales as H^2,
-  // so a2 carries twice that; free second harmonics Madsen's correction leaves, another 10 %.
-  EXPECT_NEAR(a2, stokes, 0.2 * stokes);
+  std::printf("second harmonic at L1 = %.4f m (bound and free together); split over h08-L1: bound %.4f m, free %.4f m; "
+              "Stokes second order %.4f m\n",
+              harmonicAmplitude(t.column(0), t.column("L1"), piston().wave.period, 2, kFrom, kTo), s.boundAmplitude,
+              s.freeAmplitude, stokes);
+  EXPECT_NEAR(s.boundAmplitude, stokes, 0.2 * stokes);
 }
 
 TEST_F(WaveFlume, AbsorberReflectsUnderTenPercent) {
