@@ -327,6 +327,21 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
                           Second ? &a.maxima->count2 : &a.maxima->count1);
 }
 
+// Calls f(j) for every particle of the cell stencil around ri (ri's own particle included),
+// for the passes that need no neighbour buffer: a plain walk, row by row.
+template <class F>
+__device__ __forceinline__ void forEachStencilCandidate(const DeviceGrid& grid, const unsigned* __restrict__ cellStart, const Vec<2>& ri,
+                                                        F&& f) {
+  int cx, cz, xLo, xHi;
+  grid.coords(ri[0], ri[1], cx, cz);
+  grid.stencilX(cx, xLo, xHi);
+  for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+    if (zz < 0 || zz >= grid.nz) continue;
+    const unsigned end = cellStart[zz * grid.nx + xHi + 1];
+    for (unsigned j = cellStart[zz * grid.nx + xLo]; j < end; ++j) f(j);
+  }
+}
+
 // 4a./6a. The renormalised density gradient of each fluid particle of the state the next
 // evaluation reads (scenes with DensityDiffusion::Renormalized only), from its fluid
 // neighbours within 2h over the same cell stencil.
@@ -340,22 +355,14 @@ __global__ void __launch_bounds__(kBlock) densityGradientKernel(int n, const K k
   if (!isFluid(vi.z)) return;
   const Vec<2> ri = toVec(pos[i]);
   DensityGradientSums sums;
-  int cx, cz, xLo, xHi;
-  grid.coords(ri[0], ri[1], cx, cz);
-  grid.stencilX(cx, xLo, xHi);
-  for (int zz = cz - 1; zz <= cz + 1; ++zz) {
-    if (zz < 0 || zz >= grid.nz) continue;
-    const unsigned end = cellStart[zz * grid.nx + xHi + 1];
-    for (unsigned j = cellStart[zz * grid.nx + xLo]; j < end; ++j) {
-      if (static_cast<int>(j) == i) continue;
-      const float4 vj = vrp[j];
-      if (!isFluid(vj.z)) continue;
-      const Vec<2> rij = ri - toVec(pos[j]);
-      const float r2 = dot(rij, rij);
-      if (r2 >= support2) continue;
-      addDensityGradientPair(p, rij, kern.F(sqrtf(r2)), fabsf(vi.z), fabsf(vj.z), sums);
-    }
-  }
+  forEachStencilCandidate(grid, cellStart, ri, [&](unsigned j) {
+    if (static_cast<int>(j) == i) return;
+    const float4 vj = vrp[j];
+    if (!isFluid(vj.z)) return;
+    const Vec<2> rij = ri - toVec(pos[j]);
+    const float r2 = dot(rij, rij);
+    if (r2 < support2) addDensityGradientPair(p, rij, kern.F(sqrtf(r2)), fabsf(vi.z), fabsf(vj.z), sums);
+  });
   grad[i] = toF2(renormalisedDensityGradient(p, sums));
 }
 
@@ -377,20 +384,12 @@ __global__ void __launch_bounds__(kBlock) shiftKernel(int n, const K kern, float
   }
   const Vec<2> ri = toVec(r0);
   ConcentrationSums sums;
-  int cx, cz, xLo, xHi;
-  grid.coords(ri[0], ri[1], cx, cz);
-  grid.stencilX(cx, xLo, xHi);
-  for (int zz = cz - 1; zz <= cz + 1; ++zz) {
-    if (zz < 0 || zz >= grid.nz) continue;
-    const unsigned end = cellStart[zz * grid.nx + xHi + 1];
-    for (unsigned j = cellStart[zz * grid.nx + xLo]; j < end; ++j) {
-      if (static_cast<int>(j) == i) continue;
-      const Vec<2> rij = ri - toVec(pos[j]);
-      const float r2 = dot(rij, rij);
-      if (r2 >= support2) continue;
-      addConcentrationPair(p, rij, r2, kern.F(sqrtf(r2)), fabsf(vrp[j].z), sums);
-    }
-  }
+  forEachStencilCandidate(grid, cellStart, ri, [&](unsigned j) {
+    if (static_cast<int>(j) == i) return;
+    const Vec<2> rij = ri - toVec(pos[j]);
+    const float r2 = dot(rij, rij);
+    if (r2 < support2) addConcentrationPair(p, rij, r2, kern.F(sqrtf(r2)), fabsf(vrp[j].z), sums);
+  });
   const Vec<2> r = ri + particleShift(p, sums, sqrtf(vi.x * vi.x + vi.y * vi.y), dt);
   posOut[i] = toF2(r);
   if (!grid.keeps(binCell[i], r[0], r[1], keepMargin)) m->needSort = 1u;  // benign race: every writer stores 1

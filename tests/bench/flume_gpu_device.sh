@@ -14,10 +14,17 @@ scenes=$(cd "$(dirname "$0")/../../states/scenes" && pwd)
 for spec in "$@"; do
   IFS=: read -r label scene sets <<< "$spec"
   args=()
-  if [ -n "$sets" ]; then
-    IFS=, read -ra kv <<< "$sets"
-    for s in "${kv[@]}"; do args+=(--set "$s"); done
-  fi
+  # KEY=VALUE pairs split at the commas outside brackets, so solids.1.box.min=[1.5,0] stays whole.
+  item="" depth=0
+  for ((c = 0; c < ${#sets}; c++)); do
+    ch=${sets:c:1}
+    case $ch in
+      "[" | "{") depth=$((depth + 1)) ;;
+      "]" | "}") depth=$((depth - 1)) ;;
+    esac
+    if [ "$ch" = "," ] && [ $depth -eq 0 ]; then args+=(--set "$item"); item=""; else item+=$ch; fi
+  done
+  [ -n "$item" ] && args+=(--set "$item")
   dir="$out/runs/$label"
   mkdir -p "$dir"
   echo "### $label: $scene ${args[*]}"

@@ -165,7 +165,8 @@ std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std:
   if (!quick)
     for (const char* o : waveOptions) jobs.push_back({&wave, waveDp.back(), o});
   // Options on the dam break at the finest dp before the finest (0.005; 0.01 with --quick),
-  // on the flume at its coarsest (0.3): the cheapest flume that still resolves H (H/dp = 5).
+  // on the flume at its coarsest (0.25): the cheapest flume that still resolves H (H/dp = 6) and whose
+  // 1 m piston is 2h thick at h = 2 dp.
   for (const char* o : options) jobs.push_back({&dam, damDp.back(), o});
   if (!quick)
     for (const char* o : options) jobs.push_back({&flume, flumeDp.front(), o});
@@ -186,7 +187,7 @@ int main(int argc, char** argv) {
   const std::string dir = argv[1], outPath = argv[2];
   bool quick = false, skipFinest = false;
   BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
-  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.3, 0.2, 0.15}, waveDp{0.04, 0.02};
+  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.25, 0.2, 0.15}, waveDp{0.04, 0.02};
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     const bool hasValue = i + 1 < argc;

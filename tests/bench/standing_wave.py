@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """The standing-wave diagnostic of wave-height loss (issue 10).
 
-  standing_wave.py --sphflume BUILD/core/sphflume [--dp 0.02] [--periods 20] [--threads 1]
+  standing_wave.py --sphflume BUILD/core/sphflume [--dp 0.02] [--periods 20] [--threads 1] [--jobs 1]
                    [--backend cpu] [--cases NAME ...] [--out DIR]
 
 The first sloshing mode of a 1 m tank with 0.5 m of water (states/scenes/standing_wave.json,
@@ -13,6 +13,7 @@ with its own nu. What a case loses beyond that is the scheme's numerical dissipa
 the flume's waves suffer per wavelength too. Writes DIR/standing_wave.csv, .md and .png.
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import math
@@ -49,7 +50,8 @@ def parse_args():
     p.add_argument("--sphflume", required=True)
     p.add_argument("--dp", type=float, default=0.02)
     p.add_argument("--periods", type=float, default=20)
-    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--threads", type=int, default=1, help="CPU threads of each run")
+    p.add_argument("--jobs", type=int, default=1, help="runs at a time")
     p.add_argument("--backend", default="cpu", choices=["cpu", "cuda", "auto"])
     p.add_argument("--cases", nargs="*", default=list(CASES), choices=list(CASES))
     p.add_argument("--out", default=os.path.join(HERE, "results"))
@@ -110,10 +112,13 @@ def main():
     k, period = linear_mode()
     rows = []
     fig, ax = plt.subplots(figsize=(8, 5))
+    run_dirs = {name: os.path.join(args.out, "standing_wave_runs", name) for name in args.cases}
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        futures = {name: pool.submit(run_case, args, name, CASES[name][1], run_dirs[name]) for name in args.cases}
     for name in args.cases:
         what, overrides = CASES[name]
-        run_dir = os.path.join(args.out, "standing_wave_runs", name)
-        summary, decay = run_case(args, name, overrides, run_dir)
+        run_dir = run_dirs[name]
+        summary, decay = futures[name].result()
         nu, lamb = expected_rate(summary, overrides)
         rows.append({"case": name, "what": what, "dp": args.dp, "h_over_dp": summary["h"] / summary["dp"], "nu": nu,
                      "lamb_rate": lamb, "rate": decay["rate"], "rate_error": decay["rate_error"],
