@@ -99,8 +99,6 @@ int check(const sph::Scene& sc) {
   const double dtSound = sc.physics.cfl * k.h / k.c0;
   const double dtForce = sc.physics.cfl * std::sqrt(k.h / std::max(sc.physics.gravity, 1e-9));
   const double dt = std::min(dtSound, dtForce);
-  // CPU backend arrays per particle: state and predicted state, rates, sort keys and scratch.
-  const double bytesPerParticle = 2 * (8 + 8 + 4) + 8 + 4 + 4 + 1 + 2 + 4 * 4 + 8;
   std::cout << "scene " << sc.name << " (" << sc.sourcePath << ")\n"
             << "  particles " << ps.size() << ": fluid " << ps.countOfType(sph::kParticleFluid) << ", fixed boundary "
             << ps.countOfType(sph::kParticleFixed) << ", moving boundary " << ps.countOfType(sph::kParticleMoving) << "\n"
@@ -108,7 +106,8 @@ int check(const sph::Scene& sc) {
             << "\n  " << sph::schemeDescription(sc.physics) << "\n  c0 " << k.c0 << " m/s (still-water depth " << k.depth << " m), B " << k.B << " Pa\n"
             << "  time step about " << dt << " s at rest, so about " << std::ceil(sc.run.endTime / dt) << " steps to "
             << sc.run.endTime << " s\n"
-            << "  memory about " << std::setprecision(3) << bytesPerParticle * double(ps.size()) / 1048576.0 << " MiB on the CPU\n"
+            << "  memory about " << std::setprecision(3) << sph::kHostBytesPerParticle * double(ps.size()) / 1048576.0
+            << " MiB on the CPU, " << sph::kDeviceBytesPerParticle * double(ps.size()) / 1048576.0 << " MiB on a GPU\n"
             << "  gauges " << sc.gauges.size() << ", probes " << sc.probes.size() << "\n";
   for (const sph::Solid& s : sc.solids) {
     if (!s.motion || !s.motion->wave) continue;

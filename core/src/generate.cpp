@@ -1,7 +1,11 @@
 #include "sphflume/generate.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <map>
+#include <iomanip>
+#include <sstream>
 
 #include "sphflume/physics.hpp"
 
@@ -48,21 +52,63 @@ void checkWaveDepths(const Scene& sc, const ColumnTops& tops, const ColumnTops& 
   }
 }
 
+// The lattice the generator scans: the domain and every solid.
+void latticeBounds(const Scene& sc, Point2& lo, Point2& hi) {
+  lo = sc.domainMin, hi = sc.domainMax;
+  for (const Solid& s : sc.solids) {
+    const Point2 a = s.shape.boundsMin(), b = s.shape.boundsMax();
+    lo = {std::min(lo[0], a[0]), std::min(lo[1], a[1])};
+    hi = {std::max(hi[0], b[0]), std::max(hi[1], b[1])};
+  }
+}
+
+double physicalMemoryBytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? double(pages) * double(page) : 0.0;
+}
+
+// Refuses a scene whose particles, or whose lattice scan, would not fit this machine.
+void checkFits(const Scene& sc) {
+  const SizeEstimate e = estimateSize(sc);
+  const double memory = physicalMemoryBytes();
+  // Particles scale as 1/dp^2: the dp at which the scene would take half the memory.
+  const bool tooMany = memory > 0.0 && e.hostBytes > 0.5 * memory;
+  const bool tooLong = e.latticeNodes > 2e9;  // the generator's scan alone would take many minutes
+  if (!tooMany && !tooLong) return;
+  const double scale = std::sqrt(std::max(tooMany ? e.hostBytes / (0.5 * memory) : 0.0, tooLong ? e.latticeNodes / 2e9 : 0.0));
+  std::ostringstream s;
+  s << "scene field 'dp' = " << sc.dp << " m gives about " << std::setprecision(3) << e.particles << " particles ("
+    << e.hostBytes / double(1 << 30) << " GiB on the CPU, " << e.deviceBytes / double(1 << 30) << " GiB on a GPU) over "
+    << e.latticeNodes << " lattice nodes; this machine has " << memory / double(1 << 30)
+    << " GiB of memory. Use dp >= " << std::setprecision(3) << sc.dp * scale * 1.01 << " m";
+  throw SceneError(s.str());
+}
+
 }  // namespace
 
+SizeEstimate estimateSize(const Scene& sc) {
+  SizeEstimate e{};
+  const double cell = sc.dp * sc.dp;
+  for (const FluidRegion& f : sc.fluids) e.particles += f.shape.area() / cell;
+  for (const Solid& s : sc.solids) e.particles += s.shape.area() / cell;
+  Point2 lo, hi;
+  latticeBounds(sc, lo, hi);
+  e.latticeNodes = ((hi[0] - lo[0]) / sc.dp + 3.0) * ((hi[1] - lo[1]) / sc.dp + 3.0);
+  e.hostBytes = e.particles * kHostBytesPerParticle;
+  e.deviceBytes = e.particles * kDeviceBytesPerParticle;
+  return e;
+}
+
 GeneratedScene generateParticles(const Scene& sc) {
+  checkFits(sc);
   const double dp = sc.dp;
   GeneratedScene out;
   ParticleSet<2>& ps = out.particles;
   for (const FluidRegion& f : sc.fluids) ps.partNames.push_back(f.name);
   for (const Solid& s : sc.solids) ps.partNames.push_back(s.name);
 
-  Point2 lo = sc.domainMin, hi = sc.domainMax;
-  for (const Solid& s : sc.solids) {
-    const Point2 a = s.shape.boundsMin(), b = s.shape.boundsMax();
-    lo = {std::min(lo[0], a[0]), std::min(lo[1], a[1])};
-    hi = {std::max(hi[0], b[0]), std::max(hi[1], b[1])};
-  }
+  Point2 lo, hi;
+  latticeBounds(sc, lo, hi);
   const LatticeRange rx = latticeRange(lo[0], hi[0], dp), rz = latticeRange(lo[1], hi[1], dp);
 
   std::vector<long> columnOf;

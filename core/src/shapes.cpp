@@ -47,6 +47,27 @@ bool Shape::contains(const Point2& p) const {
   return false;
 }
 
+double Shape::area() const {
+  switch (kind) {
+    case Kind::Box:
+      return (max[0] - min[0]) * (max[1] - min[1]);
+    case Kind::Polygon: {
+      double twice = 0.0;
+      for (size_t i = 0; i < polygon.size(); ++i) {
+        const Point2& a = polygon[i];
+        const Point2& b = polygon[(i + 1) % polygon.size()];
+        twice += a[0] * b[1] - b[0] * a[1];
+      }
+      return 0.5 * std::fabs(twice);
+    }
+    case Kind::Plate:
+      return std::hypot(to[0] - from[0], to[1] - from[1]) * thickness;
+    case Kind::Tank:
+      return (max[0] - min[0] + 2.0 * thickness) * (max[1] - min[1] + thickness) - (max[0] - min[0]) * (max[1] - min[1]);
+  }
+  return 0.0;
+}
+
 Point2 Shape::boundsMin() const {
   switch (kind) {
     case Kind::Polygon: {

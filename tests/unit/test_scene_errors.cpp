@@ -1,5 +1,6 @@
 // Every bad scene gets a message that names the field and the fix.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "sphflume/generate.hpp"
 #include "sphflume/scene.hpp"
@@ -110,6 +111,34 @@ TEST(SceneErrors, WaveOptionsAreChecked) {
   expectMessage({"physics.shifting.coefficient=-2"}, "physics.shifting.coefficient");
   expectMessage({"physics.shifting.surface_divergence=3"}, "physics.shifting.surface_divergence");
   expectMessage({"physics.shifting.strength=1"}, "physics.shifting");
+}
+
+}  // namespace
+
+namespace {
+
+// A dp far too small is refused before anything is allocated, with a dp that fits
+// (it once grew past 12 GB before the system would have killed it).
+TEST(SceneErrors, SceneThatCannotFitTheMachineIsRefusedBeforeAllocating) {
+  const std::string m = messageFor({"dp=1e-9"});
+  EXPECT_NE(m.find("scene field 'dp'"), std::string::npos) << m;
+  EXPECT_NE(m.find("GiB on the CPU"), std::string::npos) << m;
+  EXPECT_NE(m.find("Use dp >= "), std::string::npos) << m;
+  // The dp it names fits: the same scene there is accepted by the size check.
+  const double suggested = std::stod(m.substr(m.find("Use dp >= ") + 10));
+  const Scene sc = readSceneText(kGood, {parseOverride("dp=" + std::to_string(suggested))}, "test.json");
+  const SizeEstimate e = estimateSize(sc);
+  EXPECT_GT(e.particles, 1e6);
+  EXPECT_LT(e.hostBytes, 0.5 * double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)));
+}
+
+// The estimate bounds the real count from above (shapes' areas; overlaps count twice).
+TEST(SceneErrors, SizeEstimateBoundsTheParticleCount) {
+  const Scene sc = readSceneText(kGood, {}, "test.json");
+  const double actual = double(generateParticles(sc).particles.size());
+  const SizeEstimate e = estimateSize(sc);
+  EXPECT_GE(e.particles, actual);
+  EXPECT_LT(e.particles, 1.5 * actual);
 }
 
 }  // namespace

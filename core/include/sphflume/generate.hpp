@@ -17,7 +17,19 @@ struct GeneratedScene {
   RunConstants constants;
 };
 
-// Throws SceneError when the scene yields no fluid particle.
+// What a scene will need, counted from its shapes' areas before any particle is made (an upper
+// bound: overlapping shapes count twice), and the memory that takes.
+struct SizeEstimate {
+  double particles;   // fluid regions and solids, area / dp^2
+  double latticeNodes;  // nodes of the lattice the generator scans (the bounding box of everything)
+  double hostBytes, deviceBytes;
+};
+SizeEstimate estimateSize(const Scene& scene);
+constexpr double kHostBytesPerParticle = 200.0;    // generation + the CPU backend's arrays and neighbour lists
+constexpr double kDeviceBytesPerParticle = 110.0;  // the CUDA backend (94-105 B measured, tests/bench/NOTES_GPU.md)
+
+// Throws SceneError when the scene yields no fluid particle, or when it would need more
+// memory than this machine has (checked before any allocation; the message gives a dp that fits).
 GeneratedScene generateParticles(const Scene& scene);
 
 }  // namespace sph

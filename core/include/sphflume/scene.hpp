@@ -31,6 +31,7 @@ struct Shape {
   Point2 from{}, to{};          // Plate: centre line
   double thickness = 0.0;       // Plate; Tank walls (set from h when not given)
   bool contains(const Point2& p) const;
+  double area() const;  // m^2 (a polygon's by the shoelace formula, so a self-crossing one is undercounted)
   Point2 boundsMin() const;
   Point2 boundsMax() const;
 };
