@@ -29,6 +29,7 @@ rho = T.point_array(d, "Density")
 T.check(all(900 < r < 1100 for r in rho), "densities near rho0")
 T.check(abs(T.field(d, "SimulationTime") - 0.2) < 1e-12, "the frame is at t = 0.2 s")
 T.check(T.field(d, "RunStatus") == "ok", "RunStatus is ok")
+T.check(T.field(d, "Scheme").startswith("artificial viscosity alpha"), "the Scheme field states the viscosity, delta-SPH and shifting")
 
 if a.cli:
     out = subprocess.run([a.cli, "check", path, "--set", "dp=0.05"], capture_output=True, text=True).stdout
