@@ -2,7 +2,7 @@
 """The standing-wave diagnostic of wave-height loss (issue 10).
 
   standing_wave.py --sphflume BUILD/core/sphflume [--dp 0.02] [--periods 20] [--threads 1] [--jobs 1]
-                   [--backend cpu] [--cases NAME ...] [--out DIR]
+                   [--backend cpu] [--cases NAME ...] [--out DIR] [--runs DIR]
 
 The first sloshing mode of a 1 m tank with 0.5 m of water (states/scenes/standing_wave.json,
 a 0.03 m cosine surface released from rest), run once per case below through `sphflume run`.
@@ -54,7 +54,8 @@ def parse_args():
     p.add_argument("--jobs", type=int, default=1, help="runs at a time")
     p.add_argument("--backend", default="cpu", choices=["cpu", "cuda", "auto"])
     p.add_argument("--cases", nargs="*", default=list(CASES), choices=list(CASES))
-    p.add_argument("--out", default=os.path.join(HERE, "results"))
+    p.add_argument("--out", default=os.path.join(HERE, "results"), help="where the table, CSV and plot go")
+    p.add_argument("--runs", default="out/standing_wave", help="where each case's sphflume output goes")
     return p.parse_args()
 
 
@@ -112,7 +113,7 @@ def main():
     k, period = linear_mode()
     rows = []
     fig, ax = plt.subplots(figsize=(8, 5))
-    run_dirs = {name: os.path.join(args.out, "standing_wave_runs", name) for name in args.cases}
+    run_dirs = {name: os.path.join(args.runs, name) for name in args.cases}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {name: pool.submit(run_case, args, name, CASES[name][1], run_dirs[name]) for name in args.cases}
     for name in args.cases:
