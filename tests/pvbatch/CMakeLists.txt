@@ -18,7 +18,7 @@ function(sphflume_pvbatch_test name)
       message(STATUS "sph-flume: xvfb-run not found, skipping ${name}")
       return()
     endif()
-    set(command sh "${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh" "${SPHFLUME_PVBATCH}")
+    set(command bash "${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh" "${SPHFLUME_PVBATCH}")
   endif()
   add_test(NAME pvbatch_${name}
     COMMAND ${command} "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
