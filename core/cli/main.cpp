@@ -90,8 +90,6 @@ Args parseArgs(int argc, char** argv) {
   return a;
 }
 
-const char* kernelName(sph::KernelKind k) { return k == sph::KernelKind::WendlandC2 ? "wendland" : "cubic"; }
-
 int check(const sph::Scene& sc) {
   const sph::GeneratedScene g = sph::generateParticles(sc);
   const auto& ps = g.particles;
@@ -102,7 +100,7 @@ int check(const sph::Scene& sc) {
   std::cout << "scene " << sc.name << " (" << sc.sourcePath << ")\n"
             << "  particles " << ps.size() << ": fluid " << ps.countOfType(sph::kParticleFluid) << ", fixed boundary "
             << ps.countOfType(sph::kParticleFixed) << ", moving boundary " << ps.countOfType(sph::kParticleMoving) << "\n"
-            << "  dp " << sc.dp << " m, h " << k.h << " m (h/dp " << sc.physics.hOverDp << "), kernel " << kernelName(sc.physics.kernel)
+            << "  dp " << sc.dp << " m, h " << k.h << " m (h/dp " << sc.physics.hOverDp << "), kernel " << sph::kernelName(sc.physics.kernel)
             << "\n  " << sph::schemeDescription(sc.physics) << "\n  c0 " << k.c0 << " m/s (still-water depth " << k.depth << " m), B " << k.B << " Pa\n"
             << "  time step about " << dt << " s at rest, so about " << std::ceil(sc.run.endTime / dt) << " steps to "
             << sc.run.endTime << " s\n"
@@ -137,7 +135,7 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["device"] = sim.backend().device();
   s["dimension"] = 2;
   s["precision"] = "float32";
-  s["kernel"] = kernelName(sim.scene().physics.kernel);
+  s["kernel"] = sph::kernelName(sim.scene().physics.kernel);
   s["scheme"] = sph::schemeDescription(sim.scene().physics);
   s["dp"] = sim.scene().dp;
   s["h"] = sim.constants().h;

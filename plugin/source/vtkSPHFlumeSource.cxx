@@ -46,11 +46,6 @@ std::string exact(double v)
   return s.str();
 }
 
-const char* kernelName(sph::KernelKind k)
-{
-  return k == sph::KernelKind::WendlandC2 ? "wendland" : "cubic";
-}
-
 const char* backendName(int b)
 {
   switch (b)
@@ -271,7 +266,7 @@ struct vtkSPHFlumeSource::Internals
     addScalar(fd, "Gravity", sc.physics.gravity);
     addScalar(fd, "GaugeZMin", this->GaugeZMin);
     addScalar(fd, "GaugeZMax", sc.domainMax[1]);
-    addString(fd, "Kernel", kernelName(sc.physics.kernel));
+    addString(fd, "Kernel", sph::kernelName(sc.physics.kernel));
     addString(fd, "Scheme", sph::schemeDescription(sc.physics));
     addString(fd, "Backend", sim.backend().name());
     addString(fd, "RunStatus", status);

@@ -7,6 +7,9 @@ namespace sph {
 
 enum class KernelKind { CubicSpline, WendlandC2 };
 
+// The name a scene file uses for the kernel ("kernel": "cubic" | "wendland").
+inline const char* kernelName(KernelKind k) { return k == KernelKind::WendlandC2 ? "wendland" : "cubic"; }
+
 constexpr double kPi = 3.14159265358979323846;
 
 // Cubic spline (Monaghan & Lattanzio 1985): sigma = 10/(7 pi h^2) in 2-D, 1/(pi h^3) in 3-D.
