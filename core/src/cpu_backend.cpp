@@ -251,13 +251,10 @@ class CpuBackend final : public Backend<D> {
           const bool fluidJ = type_[j] == kParticleFluid;
           ++count;
           const float F = kernel.F(std::sqrt(r2));
-          if (M == DensityDiffusion::Renormalized) {
-            addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], gradRho_[size_t(i)],
-                             gradRho_[j], out);
-          } else {
-            addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], zeroVec<D>(), zeroVec<D>(),
-                             out);
-          }
+          // The gradients exist only for DensityDiffusion::Renormalized (the other branch is never taken).
+          const Vec<D> gradI = M == DensityDiffusion::Renormalized ? gradRho_[size_t(i)] : zeroVec<D>();
+          const Vec<D> gradJ = M == DensityDiffusion::Renormalized ? gradRho_[j] : zeroVec<D>();
+          addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], gradI, gradJ, out);
         };
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());

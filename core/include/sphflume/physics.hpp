@@ -107,39 +107,51 @@ SPH_HD void addFluidPair(const PhysicsParams<D>& p, bool fluidJ, const Vec<D>& r
 // with the hydrostatic part removed (Fourtakas et al. 2019), as DualSPHysics. Renormalized:
 // the linear part of the density field removed through each particle's renormalised density
 // gradient (Antuono et al. 2010, 2012), so the term vanishes for any linear field, also where
-// the kernel is cut by the free surface; there the hydrostatic version draws the wave's
-// dynamic pressure gradient through the surface every step, at a rate that does not shrink
-// with dp (tests/bench/NOTES.md, the standing wave).
+// the kernel is cut by the free surface. Measured on the standing wave it changes the loss of
+// wave height little (tests/bench/NOTES_WAVES.md).
 enum class DensityDiffusion { Off, Hydrostatic, Renormalized };
 
-// Sums over fluid neighbours for the renormalised density gradient of particle i:
-// M = sum_j V_j (r_j - r_i) (x) grad_i W_ij (symmetric) and g = sum_j (rho_j - rho_i) grad_i W_ij V_j,
-// so that G_i = M^-1 g is exact for a linear density field, whatever the neighbourhood's shape.
+// The renormalisation matrix of particle i, M = sum_j V_j (r_j - r_i) (x) grad_i W_ij
+// (symmetric, the identity in a full neighbourhood on a lattice): M^-1 times a kernel-gradient
+// sum is exact for a linear field, whatever the neighbourhood's shape.
+struct RenormalisationMatrix {
+  float m00 = 0.f, m01 = 0.f, m11 = 0.f;
+  // vF = V_j |F_ij| (> 0), so that V_j (r_j - r_i) (x) grad_i W_ij = vF r_ij (x) r_ij.
+  SPH_HD void add(float vF, const Vec<2>& rij) {
+    m00 += vF * rij[0] * rij[0];
+    m01 += vF * rij[0] * rij[1];
+    m11 += vF * rij[1] * rij[1];
+  }
+  SPH_HD float determinant() const { return m00 * m11 - m01 * m01; }
+  // det(M) M^-1 (g0, g1).
+  SPH_HD Vec<2> adjugateTimes(float g0, float g1) const { return Vec<2>{{m11 * g0 - m01 * g1, m00 * g1 - m01 * g0}}; }
+};
+
+// Below this determinant of M (1 in a full neighbourhood, about 0.5 at a flat free surface) a
+// particle has too few neighbours on too few sides (spray) for M^-1.
+constexpr float kMinRenormalisationDeterminant = 0.05f;
+
+// Sums over fluid neighbours for the renormalised density gradient of particle i: M and
+// g = sum_j (rho_j - rho_i) grad_i W_ij V_j, so that G_i = M^-1 g.
 struct DensityGradientSums {
-  float m00 = 0.f, m01 = 0.f, m11 = 0.f, g0 = 0.f, g1 = 0.f;
+  RenormalisationMatrix m;
+  float g0 = 0.f, g1 = 0.f;
 };
 
 SPH_HD void addDensityGradientPair(const PhysicsParams<2>& p, const Vec<2>& rij, float F, float rhoI, float rhoJ,
                                    DensityGradientSums& s) {
   const float vF = -F * p.mass / rhoJ;  // V_j |F| > 0
-  s.m00 += vF * rij[0] * rij[0];
-  s.m01 += vF * rij[0] * rij[1];
-  s.m11 += vF * rij[1] * rij[1];
+  s.m.add(vF, rij);
   const float d = -(rhoJ - rhoI) * vF;
   s.g0 += d * rij[0];
   s.g1 += d * rij[1];
 }
 
-// Below this determinant of M (1 in a full neighbourhood, about 0.5 at a flat free surface) a
-// particle has too few neighbours on too few sides (spray): its gradient falls back to the
-// hydrostatic one, the Hydrostatic scheme's assumption.
-constexpr float kMinRenormalisationDeterminant = 0.05f;
-
+// Spray (M not invertible) falls back to the hydrostatic gradient, the Hydrostatic scheme's assumption.
 SPH_HD Vec<2> renormalisedDensityGradient(const PhysicsParams<2>& p, const DensityGradientSums& s) {
-  const float det = s.m00 * s.m11 - s.m01 * s.m01;
+  const float det = s.m.determinant();
   if (!(det > kMinRenormalisationDeterminant)) return -1.f * p.hydroDensityGradient;
-  const float inv = 1.f / det;
-  return Vec<2>{{(s.m11 * s.g0 - s.m01 * s.g1) * inv, (s.m00 * s.g1 - s.m01 * s.g0) * inv}};
+  return (1.f / det) * s.m.adjugateTimes(s.g0, s.g1);
 }
 
 // Delta-SPH density diffusion between two fluid particles: 2 delta h c0 sum_j psi_ij
@@ -211,10 +223,12 @@ SPH_HD float dampingFactor(float x, float xStart, float invLength, float strengt
 // surface (div r = -sum_j V_j r_ij . grad_i W_ij below a threshold, 2 in a full 2-D
 // neighbourhood) grad C points into the water, so only the part of dr along the surface is kept;
 // the surface's normal comes from the renormalised concentration gradient M^-1 grad C.
+// Measured on the standing wave, shifting adds to the loss of wave height instead of removing
+// it (tests/bench/NOTES_WAVES.md); it is off by default.
 struct ConcentrationSums {
-  float gx = 0.f, gz = 0.f;                  // grad C
-  float m00 = 0.f, m01 = 0.f, m11 = 0.f;     // M, as for the renormalised density gradient
-  float divergence = 0.f;                    // div r
+  float gx = 0.f, gz = 0.f;  // grad C
+  RenormalisationMatrix m;
+  float divergence = 0.f;    // div r
 };
 
 SPH_HD void addConcentrationPair(const PhysicsParams<2>& p, const Vec<2>& rij, float r2, float F, float rhoJ, ConcentrationSums& s) {
@@ -222,9 +236,7 @@ SPH_HD void addConcentrationPair(const PhysicsParams<2>& p, const Vec<2>& rij, f
   s.gx += v * F * rij[0];
   s.gz += v * F * rij[1];
   const float vF = -F * v;
-  s.m00 += vF * rij[0] * rij[0];
-  s.m01 += vF * rij[0] * rij[1];
-  s.m11 += vF * rij[1] * rij[1];
+  s.m.add(vF, rij);
   s.divergence += vF * r2;
 }
 
@@ -232,9 +244,8 @@ SPH_HD Vec<2> particleShift(const PhysicsParams<2>& p, const ConcentrationSums& 
   const float d = -p.shiftAH * speed * dt;
   const Vec<2> shift{{d * s.gx, d * s.gz}};
   if (s.divergence >= p.shiftSurfaceDivergence) return shift;
-  const float det = s.m00 * s.m11 - s.m01 * s.m01;
-  Vec<2> n{{s.gx, s.gz}};  // into the water
-  if (det > kMinRenormalisationDeterminant) n = Vec<2>{{s.m11 * s.gx - s.m01 * s.gz, s.m00 * s.gz - s.m01 * s.gx}};
+  Vec<2> n{{s.gx, s.gz}};  // into the water (the direction of M^-1 grad C where M can be inverted)
+  if (s.m.determinant() > kMinRenormalisationDeterminant) n = s.m.adjugateTimes(s.gx, s.gz);
   const float n2 = dot(n, n);
   if (!(n2 > 0.f)) return zeroVec<2>();  // no neighbour: spray stays where it is
   return shift - (dot(shift, n) / n2) * n;
