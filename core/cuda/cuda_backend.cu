@@ -103,6 +103,11 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    if (cfg_.boundary == BoundaryModel::Modified) {
+      if (ps.ghost.size() != ps.size())
+        throw std::invalid_argument("mDBC needs each boundary particle's ghost node (ParticleSet::ghost, set by generateParticles)");
+      SPH_CUDA_CHECK(cudaMemcpyAsync(ghost_, ps.ghost.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    }
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     lastEval_ = 0;
     needSort_ = true;
@@ -159,6 +164,11 @@ class CudaBackend final : public Backend<2> {
                                                         star_.pos, star_.vrp, metaAlt_, idAlt_, cellStart_, cfg_.physics.rho0,
                                                         cfg_.physics.B, cfg_.rhoMin, cfg_.rhoMax, dMax_);
     SPH_CUDA_CHECK_LAUNCH("gatherKernel");
+    if (ghost_) {
+      gatherGhostKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), ghost_, ghostAlt_);
+      SPH_CUDA_CHECK_LAUNCH("gatherGhostKernel");
+      std::swap(ghost_, ghostAlt_);
+    }
     std::swap(s_.pos, star_.pos);
     std::swap(s_.vrp, star_.vrp);
     std::swap(s_.meta, metaAlt_);
@@ -386,6 +396,7 @@ class CudaBackend final : public Backend<2> {
     acc_ = alloc<float2>(n);
     drho_ = alloc<float>(n);
     if (cfg_.diffusion == DensityDiffusion::Renormalized) densityGradient_ = alloc<float2>(n);
+    if (cfg_.boundary == BoundaryModel::Modified) ghost_ = alloc<float2>(n), ghostAlt_ = alloc<float2>(n);
     for (int b = 0; b < 2; ++b) {
       keys_[b] = alloc<unsigned>(n);
       vals_[b] = alloc<unsigned>(n);
@@ -408,13 +419,22 @@ class CudaBackend final : public Backend<2> {
     hostMotion_ = nullptr;
     s_ = Arrays{};
     star_ = Arrays{};
+    ghost_ = ghostAlt_ = nullptr;
     sampleIn_ = sampleOut_ = nullptr;
     sampleInCap_ = sampleOutCap_ = 0;
   }
 
+  // mDBC's wall densities (ghostDensityKernel) are written into vrp before the evaluation reads it.
   template <bool Second>
-  void evaluate(const float2* pos, const float4* vrp, float dt) {
+  void evaluate(const float2* pos, float4* vrp, float dt) {
     dispatchFeatures<2>(cfg_.kernel, cfg_.diffusion, cfg_.viscosity, [&](auto kernel, auto diffusion, auto viscosity) {
+      using K = typename decltype(kernel)::type;
+      const PhysicsParams<2>& p = cfg_.physics;
+      if (ghost_) {
+        ghostDensityKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, cellStart_, pos, s_.meta,
+                                                                     ghost_, vrp);
+        SPH_CUDA_CHECK_LAUNCH("ghostDensityKernel");
+      }
       launch<typename decltype(kernel)::type, decltype(diffusion)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
     });
   }
@@ -428,6 +448,7 @@ class CudaBackend final : public Backend<2> {
     a.grid = grid_;
     a.phys = p;
     a.cellStart = cellStart_;
+    a.wallsIntegrate = cfg_.boundary == BoundaryModel::Dynamic;
     a.pos = pos;
     a.vrp = vrp;
     if (M == DensityDiffusion::Renormalized) {
@@ -470,6 +491,7 @@ class CudaBackend final : public Backend<2> {
   float2* acc_ = nullptr;
   float* drho_ = nullptr;
   float2* densityGradient_ = nullptr;  // DensityDiffusion::Renormalized only
+  float2 *ghost_ = nullptr, *ghostAlt_ = nullptr;  // to each particle's ghost node, cell order (BoundaryModel::Modified only)
   unsigned* keys_[2] = {nullptr, nullptr};
   unsigned* vals_[2] = {nullptr, nullptr};
   unsigned* cellStart_ = nullptr;

@@ -161,6 +161,7 @@ struct EvalArgs {
   DeviceGrid grid;
   PhysicsParams<2> phys;
   const unsigned* cellStart;
+  bool wallsIntegrate;  // dynamic boundary: wall particles gather their continuity rate (not with mDBC)
   const float2* pos;  // the state evaluated (t^n, or the predicted state)
   const float4* vrp;
   const float2* densityGradient;  // of the state evaluated; DensityDiffusion::Renormalized only
@@ -276,14 +277,16 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       ++row;
     };
     // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range.
-    int cx, cz, xLo, xHi;
-    a.grid.coords(ri[0], ri[1], cx, cz);
-    a.grid.stencilX(cx, xLo, xHi);
-    for (int zz = cz - 1; zz <= cz + 1; ++zz) {
-      if (zz < 0 || zz >= a.grid.nz) continue;
-      visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
+    if (fluidI || a.wallsIntegrate) {
+      int cx, cz, xLo, xHi;
+      a.grid.coords(ri[0], ri[1], cx, cz);
+      a.grid.stencilX(cx, xLo, xHi);
+      for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+        if (zz < 0 || zz >= a.grid.nz) continue;
+        visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
+      }
+      flush();
     }
-    flush();
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
     if (!Second) {
       a.acc[i] = toF2(acc);
@@ -364,6 +367,41 @@ __global__ void __launch_bounds__(kBlock) densityGradientKernel(int n, const K k
     if (r2 < support2) addDensityGradientPair(p, rij, kern.F(sqrtf(r2)), fabsf(vi.z), fabsf(vj.z), sums);
   });
   grad[i] = toF2(renormalisedDensityGradient(p, sums));
+}
+
+// 4b./6b. mDBC (scenes with physics.boundary = mdbc only): each boundary particle's density
+// and P/rho^2, written into the state the next evaluation reads, from the fluid around its
+// ghost node (mdbc.hpp). Types come from meta, so no thread reads an entry another writes.
+template <class K>
+__global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p,
+                                                             const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,
+                                                             const unsigned* __restrict__ meta, const float2* __restrict__ ghost,
+                                                             float4* __restrict__ vrp) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n || (meta[i] & kTypeMask) == kParticleFluid) return;
+  const Vec<2> toGhost = toVec(ghost[i]);
+  const Vec<2> g = toVec(pos[i]) + toGhost;
+  GhostSums sums;
+  forEachStencilCandidate(grid, cellStart, g, [&](unsigned j) {
+    if ((meta[j] & kTypeMask) != kParticleFluid) return;
+    const Vec<2> rgj = g - toVec(pos[j]);
+    const float r2 = dot(rgj, rgj);
+    if (r2 >= support2) return;
+    const float d = sqrtf(r2);
+    addGhostPair(p, rgj, kern.W(d), kern.F(d), vrp[j].z, sums);
+  });
+  const float rho = ghostBoundaryDensity(p, sums, toGhost);
+  float4 v = vrp[i];
+  v.z = signedRho(rho, false);
+  v.w = pressureTerm(rho, p.rho0, p.B);
+  vrp[i] = v;
+}
+
+// The ghost offsets into cell order after a sort (mDBC only).
+__global__ void __launch_bounds__(kBlock) gatherGhostKernel(int n, const unsigned* __restrict__ order, const float2* __restrict__ in,
+                                                            float2* __restrict__ out) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k < n) out[k] = in[order[k]];
 }
 
 // 7. Particle shifting of the corrected state (scenes with shifting only): the shifted

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "sphflume/backend.hpp"
 #include "sphflume/cell_list.hpp"
@@ -30,6 +31,9 @@ class CpuBackend final : public Backend<D> {
     rho_ = ps.rho;
     type_ = ps.type;
     part_ = ps.part;
+    if (cfg_.boundary == BoundaryModel::Modified && ps.ghost.size() != n)
+      throw std::invalid_argument("mDBC needs each boundary particle's ghost node (ParticleSet::ghost, set by generateParticles)");
+    ghost_ = cfg_.boundary == BoundaryModel::Modified ? ps.ghost : std::vector<Vec<D>>{};
     id_.resize(n);
     std::iota(id_.begin(), id_.end(), 0u);
     posStar_.resize(n);
@@ -122,6 +126,7 @@ class CpuBackend final : public Backend<D> {
     permute(type_);
     permute(part_);
     permute(id_);
+    if (!ghost_.empty()) permute(ghost_);
   }
 
   template <class T>
@@ -138,12 +143,38 @@ class CpuBackend final : public Backend<D> {
   enum class Pass { RecordNeighbours, ReuseNeighbours };
 
   template <Pass P>
-  void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, const std::vector<float>& rho, StepMaxima& m) {
+  void evaluate(const std::vector<Vec<D>>& r, const std::vector<Vec<D>>& v, std::vector<float>& rho, StepMaxima& m) {
     dispatchFeatures<D>(cfg_.kernel, cfg_.diffusion, cfg_.viscosity, [&](auto kernel, auto diffusion, auto viscosity) {
       using K = typename decltype(kernel)::type;
+      if (cfg_.boundary == BoundaryModel::Modified) ghostDensities<K>(r, rho);
       if (decltype(diffusion)::value == DensityDiffusion::Renormalized) densityGradients<K, P>(r, rho);
       interact<K, decltype(diffusion)::value, decltype(viscosity)::value, P>(r, v, rho, m);
     });
+  }
+
+  // mDBC (mdbc.hpp): each boundary particle's density from the water around its ghost node,
+  // before the rates are gathered. The boundary particles then gather nothing themselves.
+  template <class K>
+  void ghostDensities(const std::vector<Vec<D>>& r, std::vector<float>& rho) {
+    const PhysicsParams<D> p = cfg_.physics;
+    const K kernel = K::make(p.h);
+    const float support2 = 4.f * p.h * p.h;
+    const long n = long(r.size());
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] == kParticleFluid) continue;
+      const Vec<D> g = r[i] + ghost_[size_t(i)];
+      GhostSums sums;
+      forEachCandidate(cfg_.grid, cells_.cellStart.data(), g, [&](unsigned j) {
+        if (type_[j] != kParticleFluid) return;
+        const Vec<D> rgj = g - r[j];
+        const float r2 = dot(rgj, rgj);
+        if (r2 >= support2) return;
+        const float d = std::sqrt(r2);
+        addGhostPair(p, rgj, kernel.W(d), kernel.F(d), rho[j], sums);
+      });
+      rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
+    }
   }
 
   // Particle shifting (physics.hpp, particleShift) of the corrected state, over the neighbours
@@ -215,6 +246,7 @@ class CpuBackend final : public Backend<D> {
     const float listRadius = float(skinRadius(p.h));
     const float listRadius2 = listRadius * listRadius;
     const long n = long(r.size());
+    const bool wallsIntegrate = cfg_.boundary == BoundaryModel::Dynamic;  // mDBC walls take ghost densities instead
     long densityFault = n;
     if (P == Pass::RecordNeighbours) {
       listOwner_.resize(size_t(n));
@@ -246,6 +278,7 @@ class CpuBackend final : public Backend<D> {
         Rates<D> out = zeroRates<D>();
         unsigned count = 0;
         const bool fluidI = type_[i] == kParticleFluid;
+        const bool gathers = fluidI || wallsIntegrate;
         auto pair = [&](unsigned j, const Vec<D>& rij, float r2) {
           if (r2 >= support2) return;
           const bool fluidJ = type_[j] == kParticleFluid;
@@ -259,7 +292,7 @@ class CpuBackend final : public Backend<D> {
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
           listStart_[size_t(i)] = unsigned(myList.size());
-          forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
+          if (gathers) forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
             const Vec<D> rij = ri - r[j];
             const float r2 = dot(rij, rij);
             if (r2 >= listRadius2 || long(j) == i) return;
@@ -305,6 +338,7 @@ class CpuBackend final : public Backend<D> {
   int threads_;
   std::vector<Vec<D>> pos_, vel_, posStar_, velStar_, acc_;
   std::vector<Vec<D>> gradRho_;  // renormalised density gradients (DensityDiffusion::Renormalized only)
+  std::vector<Vec<D>> ghost_;    // to each boundary particle's ghost node (BoundaryModel::Modified only)
   std::vector<float> rho_, rhoStar_, drho_, pTerm_;
   std::vector<uint8_t> type_;
   std::vector<uint16_t> part_;

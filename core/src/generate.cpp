@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <iomanip>
@@ -84,6 +85,35 @@ void checkFits(const Scene& sc) {
   throw SceneError(s.str());
 }
 
+// mDBC: each boundary particle's ghost node, its mirror image across the nearest surface of its
+// solid that faces water (the surfaces lie dp/2 beyond the outer particle layers). A surface
+// whose mirror image falls inside a solid or outside the domain faces none (a piston's bottom
+// on the bed); a particle with no such surface keeps its nearest one (it is far from water).
+void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
+  auto facesWater = [&](const Point2& g) {
+    if (g[0] < sc.domainMin[0] || g[0] > sc.domainMax[0] || g[1] < sc.domainMin[1] || g[1] > sc.domainMax[1]) return false;
+    for (const Solid& s : sc.solids)
+      if (s.shape.contains(g)) return false;
+    return true;
+  };
+  ps.ghost.assign(ps.size(), zeroVec<2>());
+  for (size_t n = 0; n < ps.size(); ++n) {
+    if (ps.type[n] == kParticleFluid) continue;
+    const Point2 p{ps.pos[n][0], ps.pos[n][1]};
+    std::vector<Point2> surface = sc.solids[ps.part[n] - sc.fluids.size()].shape.nearestSurfacePoints(p);
+    auto distance2 = [&](const Point2& q) { return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]); };
+    std::stable_sort(surface.begin(), surface.end(), [&](const Point2& a, const Point2& b) { return distance2(a) < distance2(b); });
+    Point2 q = surface.front();
+    for (const Point2& c : surface) {
+      if (facesWater({2.0 * c[0] - p[0], 2.0 * c[1] - p[1]})) {
+        q = c;
+        break;
+      }
+    }
+    ps.ghost[n] = {float(2.0 * (q[0] - p[0])), float(2.0 * (q[1] - p[1]))};
+  }
+}
+
 }  // namespace
 
 SizeEstimate estimateSize(const Scene& sc) {
@@ -161,6 +191,7 @@ GeneratedScene generateParticles(const Scene& sc) {
     const long ownReach = ps.type[n] == kParticleFluid ? 0 : reach;
     ps.rho[n] = float(hydrostaticDensity(tops, columnOf[n], ownReach, ps.pos[n][1], sc, k.B));
   }
+  if (sc.physics.boundary == BoundaryModel::Modified) placeGhostNodes(sc, ps);
   return out;
 }
 

@@ -248,6 +248,7 @@ void readPhysics(FieldReader& r, Scene& sc) {
     p.shiftingSurfaceDivergence =
         sh.inRange("surface_divergence", p.shiftingSurfaceDivergence, 0.0, 2.0, "div r is 2 in a full 2-D neighbourhood; 1.5 is usual");
   }
+  p.boundary = r.choice("boundary", "dbc", {"dbc", "mdbc"}) == "mdbc" ? BoundaryModel::Modified : BoundaryModel::Dynamic;
   p.gravity = r.inRange("gravity", p.gravity, 0.0, 100.0, "gravity in m/s^2 along -z");
   p.rho0 = r.positive("rho0", p.rho0);
 }
@@ -551,6 +552,7 @@ std::string schemeDescription(const PhysicsSettings& p) {
   } else {
     s << ", no shifting";
   }
+  s << (p.boundary == BoundaryModel::Modified ? ", mDBC walls" : ", dynamic-boundary walls");
   return s.str();
 }
 

@@ -22,6 +22,21 @@ bool insideBox(const Point2& lo, const Point2& hi, const Point2& p) {
   return p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1];
 }
 
+// The closest point to p on each edge of the polyline through corners (closed: back to the first corner).
+std::vector<Point2> nearestOnEdges(const std::vector<Point2>& corners, bool closed, const Point2& p) {
+  std::vector<Point2> out;
+  const size_t edges = closed ? corners.size() : corners.size() - 1;
+  for (size_t e = 0; e < edges; ++e) {
+    const Point2& a = corners[e];
+    const Point2& b = corners[(e + 1) % corners.size()];
+    const double ex = b[0] - a[0], ez = b[1] - a[1];
+    const double len2 = ex * ex + ez * ez;
+    const double t = len2 > 0.0 ? std::clamp(((p[0] - a[0]) * ex + (p[1] - a[1]) * ez) / len2, 0.0, 1.0) : 0.0;
+    out.push_back({a[0] + t * ex, a[1] + t * ez});
+  }
+  return out;
+}
+
 }  // namespace
 
 bool Shape::contains(const Point2& p) const {
@@ -104,6 +119,25 @@ Point2 Shape::boundsMax() const {
       break;
   }
   return max;
+}
+
+std::vector<Point2> Shape::nearestSurfacePoints(const Point2& p) const {
+  switch (kind) {
+    case Kind::Box:
+      return nearestOnEdges({min, {max[0], min[1]}, max, {min[0], max[1]}}, true, p);
+    case Kind::Polygon:
+      return nearestOnEdges(polygon, true, p);
+    case Kind::Plate: {
+      const double dx = to[0] - from[0], dz = to[1] - from[1];
+      const double len = std::hypot(dx, dz);
+      const double nx = -dz / len * 0.5 * thickness, nz = dx / len * 0.5 * thickness;
+      return nearestOnEdges({{from[0] + nx, from[1] + nz}, {to[0] + nx, to[1] + nz}, {to[0] - nx, to[1] - nz}, {from[0] - nx, from[1] - nz}},
+                            true, p);
+    }
+    case Kind::Tank:
+      return nearestOnEdges({{min[0], max[1]}, min, {max[0], min[1]}, max}, false, p);
+  }
+  return {};
 }
 
 }  // namespace sph

@@ -29,6 +29,7 @@ BackendConfig<2> backendConfig(const Scene& sc, const RunConstants& k, const Par
   c.diffusion = sc.physics.densityDiffusion;
   c.viscosity = sc.physics.viscosity;
   c.shifting = sc.physics.shifting;
+  c.boundary = sc.physics.boundary;
   // Fluid may come as close to a wall as its first layer of boundary particles, dp/2 outside
   // the domain; beyond that it has gone through the wall.
   const double margin = 0.5 * sc.dp;

@@ -42,6 +42,11 @@ CASES = {
     "laminar1e-6": ("laminar nu 1e-6 (water), free-slip walls", ["physics.viscosity=laminar", "physics.nu=1e-6"]),
     "laminar5e-3": ("laminar nu 5e-3, free-slip walls: Lamb's decay must add", ["physics.viscosity=laminar", "physics.nu=5e-3"]),
     "laminar1e-6_h2": ("laminar nu 1e-6, h/dp 2", ["physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2"]),
+    "mdbc": ("alpha 0.01, mDBC walls (English et al. 2021)", ["physics.boundary=mdbc"]),
+    "mdbc_alpha0": ("alpha 0, mDBC walls", ["physics.alpha=0", "physics.boundary=mdbc"]),
+    "mdbc_h2": ("alpha 0.01, h/dp 2, mDBC walls", ["physics.h_over_dp=2", "physics.boundary=mdbc"]),
+    "mdbc_laminar1e-6_h2": ("laminar nu 1e-6, h/dp 2, mDBC walls",
+                            ["physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"]),
 }
 
 

@@ -186,6 +186,13 @@ TEST(GpuParity, DamBreakLaminarRenormalizedShifting300Steps) {
                  300, 0.0);
 }
 
+// mDBC walls (ghost-node densities, walls that gather nothing), with the tank shaken so the
+// ghost nodes move with their walls.
+TEST(GpuParity, DamBreakModifiedBoundaryShakenTank300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("dam_break", {parseOverride("physics.boundary=mdbc")}), 300, 0.002);
+}
+
 TEST(GpuParity, DamBreakShakenTank300Steps) {
   SKIP_WITHOUT_GPU();
   // The tank moves sideways 2 mm at 2 Hz: the moving-boundary path of predictor and corrector.

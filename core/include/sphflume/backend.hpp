@@ -8,6 +8,7 @@
 
 #include "cell_grid.hpp"
 #include "kernels.hpp"
+#include "mdbc.hpp"
 #include "particles.hpp"
 #include "physics.hpp"
 
@@ -20,6 +21,7 @@ struct BackendConfig {
   DensityDiffusion diffusion;
   ViscosityModel viscosity;
   bool shifting;  // particle shifting after each corrector (physics.hpp, particleShift)
+  BoundaryModel boundary;  // Modified: wall densities from ghost nodes (mdbc.hpp), ParticleSet::ghost set
   CellGrid<D> grid;
   Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
   float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)

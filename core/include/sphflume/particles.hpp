@@ -15,6 +15,9 @@ struct ParticleSet {
   std::vector<uint8_t> type;   // kParticleFluid / kParticleFixed / kParticleMoving
   std::vector<uint16_t> part;  // index into partNames: which scene object a particle came from
   std::vector<std::string> partNames;
+  // mDBC only (empty otherwise): from each boundary particle to its ghost node, the mirror
+  // image across its solid's wetted surface; zero for fluid particles.
+  std::vector<Vec<D>> ghost;
 
   size_t size() const { return pos.size(); }
   size_t countOfType(int t) const {

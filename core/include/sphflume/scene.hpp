@@ -10,6 +10,7 @@
 
 #include "expression.hpp"
 #include "kernels.hpp"
+#include "mdbc.hpp"
 #include "physics.hpp"
 #include "wave_theory.hpp"
 
@@ -34,6 +35,10 @@ struct Shape {
   double area() const;  // m^2 (a polygon's by the shoelace formula, so a self-crossing one is undercounted)
   Point2 boundsMin() const;
   Point2 boundsMax() const;
+  // For p inside the shape, the closest point of each edge of the surface water can reach (the
+  // outline; a tank's bed and inner walls): mDBC mirrors a boundary particle across the nearest
+  // of them that faces water (generate.cpp).
+  std::vector<Point2> nearestSurfacePoints(const Point2& p) const;
 };
 
 // Prescribed motion of a solid: displacement from its initial position as functions of t,
@@ -105,6 +110,7 @@ struct PhysicsSettings {
   double shiftingSurfaceDivergence = 1.5;  // div r below which a particle counts as free surface (2 inside, 2-D)
   double gravity = 9.81;  // acting along -z
   double rho0 = 1000.0;
+  BoundaryModel boundary = BoundaryModel::Dynamic;  // the seed's dynamic boundary, or mDBC (mdbc.hpp)
 };
 
 struct RunSettings {

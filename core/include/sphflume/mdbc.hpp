@@ -1,0 +1,73 @@
+#pragma once
+// Modified dynamic boundary conditions (mDBC, English et al. 2021): a boundary particle takes
+// its density from the water at its ghost node, its mirror image across the wall's wetted
+// surface, instead of integrating the continuity equation. The dynamic boundary's particles
+// only feel the water within their own support, so their density lags and rings; mirroring
+// gives the wall the pressure the water has next to it, extrapolated along the density
+// gradient, and a smoother, better-balanced wall force.
+#include "hostdevice.hpp"
+#include "physics.hpp"
+#include "vec.hpp"
+
+namespace sph {
+
+// Dynamic: the seed's boundary (continuity integrated on the wall particles). Modified: mDBC.
+enum class BoundaryModel { Dynamic, Modified };
+
+// The first-order corrected interpolation of density at the ghost node g (Liu & Liu 2006):
+// rho_j = rho_g + (r_j - r_g) . grad rho, tested with W and h grad W over the fluid within 2h,
+// gives A (rho_g, h grad rho) = b. Entries are made dimensionless with h, so det(A) is about 1
+// with a full support and about 0.5 with half of one.
+struct GhostSums {
+  float a[3][3] = {{0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}, {0.f, 0.f, 0.f}};
+  float b[3] = {0.f, 0.f, 0.f};
+};
+
+// Fluid neighbour j of the ghost node: rgj = r_g - r_j, W and F = W'/r at |rgj|.
+SPH_HD void addGhostPair(const PhysicsParams<2>& p, const Vec<2>& rgj, float W, float F, float rhoJ, GhostSums& s) {
+  const float v = p.mass / rhoJ;
+  const float invH = 1.f / p.h;
+  const float column[3] = {1.f, -rgj[0] * invH, -rgj[1] * invH};  // 1, (r_j - r_g) / h
+  const float test[3] = {W, F * rgj[0] * p.h, F * rgj[1] * p.h};  // W, h grad_g W
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) s.a[r][c] += v * test[r] * column[c];
+    s.b[r] += p.mass * test[r];
+  }
+}
+
+// Below this kernel sum the ghost node is in air (fewer than a tenth of a support of water):
+// the wall there is dry and unloaded.
+constexpr float kMinGhostShepard = 0.1f;
+// Below this det(A) the neighbourhood is too one-sided for the gradient (a thin film, spray):
+// the Shepard mean with the hydrostatic gradient takes over.
+constexpr float kMinGhostDeterminant = 0.01f;
+
+SPH_HD float determinant3(const float a[3][3]) {
+  return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+         a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
+// The boundary particle's density from its ghost node's sums; toGhost = r_g - r_b. Never below
+// rho0, as on the dynamic boundary (a wall must not suck water into itself).
+SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s, const Vec<2>& toGhost) {
+  if (!(s.a[0][0] > kMinGhostShepard)) return p.rho0;
+  const float det = determinant3(s.a);
+  float rho;
+  if (det > kMinGhostDeterminant) {
+    // Cramer's rule for (rho_g, h d rho/dx, h d rho/dz).
+    float m[3][3];
+    float x[3];
+    for (int k = 0; k < 3; ++k) {
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) m[r][c] = c == k ? s.b[r] : s.a[r][c];
+      x[k] = determinant3(m) / det;
+    }
+    rho = x[0] - (toGhost[0] * x[1] + toGhost[1] * x[2]) / p.h;
+  } else {
+    // hydroDensityGradient is minus the hydrostatic gradient: the wall below the ghost is denser.
+    rho = s.b[0] / s.a[0][0] + dot(toGhost, p.hydroDensityGradient);
+  }
+  return clampBoundaryDensity(rho, p.rho0);
+}
+
+}  // namespace sph
