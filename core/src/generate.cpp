@@ -85,10 +85,13 @@ void checkFits(const Scene& sc) {
   throw SceneError(s.str());
 }
 
-// mDBC: each boundary particle's ghost node, its mirror image across the nearest surface of its
-// solid that faces water (the surfaces lie dp/2 beyond the outer particle layers). A surface
-// whose mirror image falls inside a solid or outside the domain faces none (a piston's bottom
-// on the bed); a particle with no such surface keeps its nearest one (it is far from water).
+// mDBC: each boundary particle's ghost node, its mirror image across the nearest point of the
+// solids' surfaces that faces water: of its own solid or of one it touches, so that where a
+// piston stands on the bed, the bed particles under its foot mirror across the corner into the
+// water instead of into the piston. A point faces water when its mirror image lies in the
+// domain and in no solid; a particle with no such point within reach (deep inside a solid, or
+// under a dry wall) keeps its own solid's nearest point. The surfaces lie dp/2 beyond the outer
+// particle layers.
 void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
   auto facesWater = [&](const Point2& g) {
     if (g[0] < sc.domainMin[0] || g[0] > sc.domainMax[0] || g[1] < sc.domainMin[1] || g[1] > sc.domainMax[1]) return false;
@@ -96,15 +99,26 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
       if (s.shape.contains(g)) return false;
     return true;
   };
+  const double reach = 2.0 * sc.h();  // a surface farther than this is not the particle's wall
   ps.ghost.assign(ps.size(), zeroVec<2>());
+  std::vector<Point2> candidates;
   for (size_t n = 0; n < ps.size(); ++n) {
     if (ps.type[n] == kParticleFluid) continue;
     const Point2 p{ps.pos[n][0], ps.pos[n][1]};
-    std::vector<Point2> surface = sc.solids[ps.part[n] - sc.fluids.size()].shape.nearestSurfacePoints(p);
     auto distance2 = [&](const Point2& q) { return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]); };
-    std::stable_sort(surface.begin(), surface.end(), [&](const Point2& a, const Point2& b) { return distance2(a) < distance2(b); });
-    Point2 q = surface.front();
-    for (const Point2& c : surface) {
+    const std::vector<Point2> own = sc.solids[ps.part[n] - sc.fluids.size()].shape.nearestSurfacePoints(p);
+    candidates = own;
+    for (const Solid& s : sc.solids) {
+      const Point2 lo = s.shape.boundsMin(), hi = s.shape.boundsMax();
+      if (&s.shape == &sc.solids[ps.part[n] - sc.fluids.size()].shape || p[0] < lo[0] - reach || p[0] > hi[0] + reach ||
+          p[1] < lo[1] - reach || p[1] > hi[1] + reach)
+        continue;
+      for (const Point2& q : s.shape.nearestSurfacePoints(p))
+        if (distance2(q) <= reach * reach) candidates.push_back(q);
+    }
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const Point2& a, const Point2& b) { return distance2(a) < distance2(b); });
+    Point2 q = *std::min_element(own.begin(), own.end(), [&](const Point2& a, const Point2& b) { return distance2(a) < distance2(b); });
+    for (const Point2& c : candidates) {
       if (facesWater({2.0 * c[0] - p[0], 2.0 * c[1] - p[1]})) {
         q = c;
         break;

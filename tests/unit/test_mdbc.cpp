@@ -99,9 +99,9 @@ TEST(ModifiedBoundary, TankSurfaces) {
 // Every boundary particle next to the water at t = 0 (a fluid particle among its 8 lattice
 // neighbours) mirrors into the water: its ghost node lies in no solid and within 0.75 dp of a
 // fluid particle (on a fluid particle where the wall lies on the lattice; the piston's face lies
-// off it at dp 0.15). Flat walls, corners, the piston's face and the plates of a breakwater;
-// particles where two solids meet (the piston's foot on the bed) are left out, their mirror is
-// ambiguous, and so are those above the still water, whose ghost nodes are in air.
+// off it at dp 0.15). Flat walls, corners, the piston's face, the bed under the piston's foot
+// (which mirrors across the corner, not into the piston) and the plates of a breakwater; the
+// particles above the still water are left out, their ghost nodes are in air.
 TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
   for (const char* name : {"flume_short", "breakwater_B_quick"}) {
     const Scene sc = readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", {parseOverride("physics.boundary=mdbc")});
@@ -120,16 +120,15 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
     for (size_t i = 0; i < ps.size(); ++i) {
       if (ps.type[i] == kParticleFluid) continue;
       const auto [ix, iz] = nodeOf(ps.pos[i]);
-      bool nextToWater = false, junction = false;
+      bool nextToWater = false;
       for (long dx = -1; dx <= 1; ++dx) {
         for (long dz = -1; dz <= 1; ++dz) {
           auto it = node.find({ix + dx, iz + dz});
           if (it == node.end()) continue;
           nextToWater = nextToWater || ps.type[it->second] == kParticleFluid;
-          junction = junction || (ps.type[it->second] != kParticleFluid && ps.part[it->second] != ps.part[i]);
         }
       }
-      if (!nextToWater || junction || ps.pos[i][1] > waterTop) continue;  // above the water the ghost is in air
+      if (!nextToWater || ps.pos[i][1] > waterTop) continue;  // above the water the ghost is in air
       ++checked;
       const Vec<2> ghost = ps.pos[i] + ps.ghost[i];
       bool inSolid = false;
