@@ -29,5 +29,5 @@ else()
   target_sources(sphflume_core PRIVATE src/no_cuda.cpp)
 endif()
 
-add_executable(sphflume cli/main.cpp)
+add_executable(sphflume cli/main.cpp cli/outcome.cpp)
 target_link_libraries(sphflume PRIVATE sphflume_core nlohmann_json::nlohmann_json)

@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "fault_injection.hpp"
+#include "outcome.hpp"
 #include "sphflume/frame_writer.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"
@@ -20,15 +22,12 @@
 
 namespace {
 
-enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5, kInterrupted = 6 };
+using namespace sph::cli;
 
 // SIGINT/SIGTERM (Ctrl-C, a batch system's time limit) end the run at the next progress
 // report, about a second later, with everything computed so far written out.
 std::atomic<bool> gStopRequested{false};
 extern "C" void requestStop(int) { gStopRequested = true; }
-struct Interrupted : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 const char* kUsageText =
     "usage:\n"
@@ -40,8 +39,9 @@ const char* kUsageText =
     "           three whole waves) and, with gauges of the scene, Mansard-Funke reflection and\n"
     "           the second harmonic split into its bound and free waves, as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
-    "            4 run stopped as unstable (results so far are written), 5 output not writable,\n"
-    "            6 interrupted by SIGINT/SIGTERM (results so far are written)\n";
+    "            4 run stopped as unstable, 5 output not writable, 6 interrupted by SIGINT/SIGTERM,\n"
+    "            7 out of host or device memory, 8 the backend failed during the run, 9 internal error\n"
+    "            (from 4 on, summary.json and the samples so far are written where the folder allows)\n";
 
 struct Args {
   std::string command, scene, out;
@@ -124,12 +124,24 @@ int check(const sph::Scene& sc) {
   return kOk;
 }
 
-void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const std::string& status, const std::string& error) {
-  const double particleSteps = double(sim.particleCount()) * double(sim.steps());
+void writeSummary(const std::filesystem::path& dir, const nlohmann::json& s) {
+  std::ofstream summary(dir / "summary.json");
+  summary << s.dump(2) << "\n";
+  if (!summary) throw sph::OutputError("cannot write " + (dir / "summary.json").string());
+}
+
+nlohmann::json outcomeJson(const sph::Scene& sc, const Outcome& o) {
   nlohmann::json s;
-  s["scene"] = sim.scene().name;
-  s["status"] = status;
-  if (!error.empty()) s["error"] = error;
+  s["scene"] = sc.name;
+  s["status"] = o.status;
+  s["exit_code"] = o.code;
+  if (!o.message.empty()) s["error"] = o.message;
+  return s;
+}
+
+void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const Outcome& o) {
+  const double particleSteps = double(sim.particleCount()) * double(sim.steps());
+  nlohmann::json s = outcomeJson(sim.scene(), o);
   s["backend"] = sim.backend().name();
   s["backend_reason"] = sim.backendReason();
   s["device"] = sim.backend().device();
@@ -149,13 +161,19 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["interactions_per_step"] = sim.interactionsPerStep();
   s["sample_seconds"] = sim.sampleSeconds();
   s["mass_initial"] = sim.initialFluidMass();
-  s["mass_final"] = sim.fluidMass();
+  try {
+    s["mass_final"] = sim.fluidMass();
+  } catch (const std::exception&) {  // the backend that failed cannot hand its particles back
+    s["mass_final"] = nullptr;
+  }
   s["warnings"] = sim.scene().warnings;
-  std::ofstream summary(dir / "summary.json");
-  summary << s.dump(2) << "\n";
-
-  sph::writeSampleTable(sim.samples(), (dir / "gauges.csv").string());
-  if (!summary) throw std::runtime_error("cannot write into " + dir.string());
+  try {
+    sph::writeSampleTable(sim.samples(), (dir / "gauges.csv").string());
+  } catch (const sph::OutputError&) {
+    writeSummary(dir, s);  // the summary still says what happened
+    throw;
+  }
+  writeSummary(dir, s);
 }
 
 int run(const Args& a, const sph::Scene& sc) {
@@ -171,12 +189,15 @@ int run(const Args& a, const sph::Scene& sc) {
     sim = std::make_unique<sph::Simulation>(sc, a.backend);
   } catch (const sph::SceneError&) {
     throw;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "sphflume: " << e.what() << "\n";
-    return kUsage;
-  } catch (const std::exception& e) {
-    std::cerr << "sphflume: backend unavailable: " << e.what() << "\n";
-    return kBackend;
+  } catch (...) {
+    const Outcome o = setupFailure(std::current_exception(), sc);
+    std::cerr << "sphflume: " << o.message << "\n";
+    try {
+      writeSummary(dir, outcomeJson(sc, o));
+    } catch (const sph::OutputError& e) {
+      std::cerr << "sphflume: " << e.what() << "\n";
+    }
+    return o.code;
   }
   std::cerr << "sphflume: " << sim->particleCount() << " particles (" << sim->fluidCount() << " fluid), "
             << sim->backendReason() << ", device " << sim->backend().device() << "\n";
@@ -185,12 +206,12 @@ int run(const Args& a, const sph::Scene& sc) {
   std::signal(SIGTERM, requestStop);
   auto report = [&](const sph::Progress& p) {
     if (gStopRequested) throw Interrupted("interrupted by a signal at t = " + std::to_string(p.simTime) + " s");
+    injectFaultForTests();
     const double eta = p.simTime > 0 ? p.wallSeconds * (p.endTime - p.simTime) / p.simTime : 0.0;
     std::fprintf(stderr, "%st = %.4f / %.4f s, %ld steps, %.1f s elapsed, ETA %.0f s%s", tty ? "\r" : "", p.simTime, p.endTime,
                  p.steps, p.wallSeconds, eta, tty ? "   " : "\n");
   };
-  std::string status = "done", error;
-  int code = kOk;
+  Outcome outcome{kOk, "done", ""};
   try {
     if (a.frames) {
       sph::FrameWriter frames(dir.string());
@@ -205,32 +226,23 @@ int run(const Args& a, const sph::Scene& sc) {
     } else {
       sim->advanceTo(sc.run.endTime, report);
     }
-  } catch (const sph::RunError& e) {
-    status = "unstable";
-    error = e.what();
-    code = kUnstable;
-  } catch (const Interrupted& e) {
-    status = "interrupted";
-    error = e.what();
-    code = kInterrupted;
-  } catch (const std::runtime_error& e) {  // a frame could not be written
-    status = "output failed";
-    error = e.what();
-    code = kOutput;
+  } catch (...) {
+    outcome = runFailure(std::current_exception(), sc);
   }
   if (tty) std::fputc('\n', stderr);
+  if (outcome.code != kOk) std::cerr << "sphflume: " << outcome.message << "\n";
   try {
-    writeOutputs(dir, *sim, status, error);
-  } catch (const std::exception& e) {
+    writeOutputs(dir, *sim, outcome);
+  } catch (const std::exception& e) {  // OutputError, or bad_alloc where memory ran out
     std::cerr << "sphflume: " << e.what() << "\n";
-    return kOutput;
+    return outcome.code != kOk ? outcome.code : kOutput;
   }
-  if (code != kOk) std::cerr << "sphflume: " << error << "\nsphflume: results up to the stop are in " << dir.string() << "\n";
+  if (outcome.code != kOk) std::cerr << "sphflume: results up to the stop are in " << dir.string() << "\n";
   const double pps = sim->wallSeconds() > 0 ? double(sim->particleCount()) * sim->steps() / sim->wallSeconds() : 0.0;
   std::cerr << "sphflume: " << sim->steps() << " steps to t = " << sim->time() << " s in " << sim->wallSeconds() << " s ("
             << std::setprecision(3) << pps << " particle-steps/s; gauges and probes " << sim->sampleSeconds()
             << " s of it); results in " << dir.string() << "\n";
-  return code;
+  return outcome.code;
 }
 
 // Named gauges of the analysed scene: their positions, their level series and the scene's
@@ -331,12 +343,17 @@ int main(int argc, char** argv) {
       return kUsage;
     }
   }
+  sph::Scene sc;
   try {
-    const sph::Scene sc = sph::readScene(a.scene, a.overrides);
+    sc = sph::readScene(a.scene, a.overrides);
     for (const std::string& w : sc.warnings) std::cerr << "sphflume: warning: " << w << "\n";
     return a.command == "check" ? check(sc) : run(a, sc);
   } catch (const sph::SceneError& e) {
     std::cerr << "sphflume: " << e.what() << "\n";
     return kUsage;
+  } catch (...) {  // check's generation, or a failure outside the run's own handling
+    const Outcome o = setupFailure(std::current_exception(), sc);
+    std::cerr << "sphflume: " << o.message << "\n";
+    return o.code;
   }
 }

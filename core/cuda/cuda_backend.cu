@@ -366,7 +366,7 @@ class CudaBackend final : public Backend<2> {
       s << "CUDA backend: out of device memory for " << n_ << " particles (asked for " << (bytes >> 20) << " MiB more after "
         << (deviceBytes_ >> 20) << " MiB; " << (freeB >> 20) << " of " << (totalB >> 20) << " MiB free on " << device_
         << ", " << cudaGetErrorString(e) << "). Use a coarser dp or --backend cpu";
-      throw std::runtime_error(s.str());
+      throw OutOfDeviceMemory(s.str());
     }
     buffers_.push_back(p);
     deviceBytes_ += bytes;

@@ -1,10 +1,13 @@
 #pragma once
-// Every CUDA runtime call goes through SPH_CUDA_CHECK: a failure becomes a std::runtime_error
-// that names the call, the file and line, and the runtime's own message.
+// Every CUDA runtime call goes through SPH_CUDA_CHECK: a failure becomes a BackendError
+// (OutOfDeviceMemory when the allocation failed) that names the call, the file and line, and the
+// runtime's own message.
 #include <cuda_runtime.h>
 
 #include <stdexcept>
 #include <string>
+
+#include "sphflume/run_errors.hpp"
 
 namespace sph::cuda {
 
@@ -14,7 +17,8 @@ namespace sph::cuda {
   if (e == cudaErrorMemoryAllocation) msg += ". The GPU has too little free memory for this scene: use a coarser dp or --backend cpu";
   if (e == cudaErrorInsufficientDriver) msg += ". The NVIDIA driver is older than this build's CUDA runtime: update the driver or use --backend cpu";
   if (e == cudaErrorNoDevice) msg += ". No CUDA GPU is visible: use --backend cpu";
-  throw std::runtime_error(msg);
+  if (e == cudaErrorMemoryAllocation) throw OutOfDeviceMemory(msg);
+  throw BackendError(msg);
 }
 
 inline void check(cudaError_t e, const char* what, const char* file, int line) {

@@ -4,7 +4,9 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <new>
 #include <numeric>
 
 #include "sphflume/backend.hpp"
@@ -216,6 +218,9 @@ class CpuBackend final : public Backend<D> {
     const float listRadius2 = listRadius * listRadius;
     const long n = long(r.size());
     long densityFault = n;
+    // An exception must not leave an OpenMP region (it would terminate the program): a neighbour
+    // list that cannot grow stops the pass, and bad_alloc is thrown after the region.
+    std::atomic<bool> listOutOfMemory{false};
     if (P == Pass::RecordNeighbours) {
       listOwner_.resize(size_t(n));
       listStart_.resize(size_t(n));
@@ -241,6 +246,7 @@ class CpuBackend final : public Backend<D> {
       // results stay bit-identical while a busy core no longer stalls the other.
 #pragma omp for schedule(dynamic, 256)
       for (long i = 0; i < n; ++i) {
+        if (P == Pass::RecordNeighbours && listOutOfMemory.load(std::memory_order_relaxed)) continue;
         const Vec<D> ri = r[i], vi = v[i];
         const float rhoI = rho[i];
         Rates<D> out = zeroRates<D>();
@@ -264,7 +270,12 @@ class CpuBackend final : public Backend<D> {
             const float r2 = dot(rij, rij);
             if (r2 >= listRadius2 || long(j) == i) return;
             if (!fluidI && type_[j] != kParticleFluid) return;  // boundary particles do not interact with each other
-            myList.push_back(j);
+            try {
+              myList.push_back(j);
+            } catch (const std::bad_alloc&) {
+              listOutOfMemory = true;
+              return;
+            }
             pair(j, rij, r2);
           });
           listCount_[size_t(i)] = unsigned(myList.size()) - listStart_[size_t(i)];
@@ -295,6 +306,7 @@ class CpuBackend final : public Backend<D> {
         m.maxSpeed = std::max(m.maxSpeed, std::sqrt(maxSpeed));
       }
     }
+    if (listOutOfMemory) throw std::bad_alloc();
     if (densityFault < n && m.fault == Fault::None) {
       m.fault = Fault::DensityOutOfRange;
       m.faultParticle = long(id_[size_t(densityFault)]);

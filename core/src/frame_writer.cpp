@@ -1,5 +1,7 @@
 #include "sphflume/frame_writer.hpp"
 
+#include "sphflume/run_errors.hpp"
+
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -23,7 +25,9 @@ void putBigEndian(std::ostream& out, T value) {
 }  // namespace
 
 FrameWriter::FrameWriter(std::string folder) : folder_(std::move(folder)) {
-  std::filesystem::create_directories(std::filesystem::path(folder_) / "frames");
+  std::error_code ec;
+  std::filesystem::create_directories(std::filesystem::path(folder_) / "frames", ec);
+  if (ec) throw OutputError("cannot create the frames folder in '" + folder_ + "': " + ec.message());
 }
 
 void FrameWriter::write(double time, const ParticleSet<2>& ps, const std::vector<float>& pressure) {
@@ -48,7 +52,7 @@ void FrameWriter::write(double time, const ParticleSet<2>& ps, const std::vector
   out << "\nSCALARS Part int 1\nLOOKUP_TABLE default\n";
   for (size_t i = 0; i < n; ++i) putBigEndian(out, int32_t(ps.part[i]));
   out << "\n";
-  if (!out) throw std::runtime_error("cannot write frame '" + path + "'");
+  if (!out) throw OutputError("cannot write frame '" + path + "'");
   frames_.emplace_back(time, name.str());
   writeCollection();
 }
@@ -58,6 +62,7 @@ void FrameWriter::writeCollection() const {
   pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   for (const auto& [t, file] : frames_) pvd << "    <DataSet timestep=\"" << std::setprecision(9) << t << "\" file=\"" << file << "\"/>\n";
   pvd << "  </Collection>\n</VTKFile>\n";
+  if (!pvd) throw OutputError("cannot write '" + (std::filesystem::path(folder_) / "particles.pvd").string() + "'");
 }
 
 }  // namespace sph

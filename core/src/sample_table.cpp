@@ -1,5 +1,7 @@
 #include "sphflume/sample_table.hpp"
 
+#include "sphflume/run_errors.hpp"
+
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -58,7 +60,7 @@ void writeSampleTable(const SampleTable& t, const std::string& path) {
     for (size_t c = 0; c < row.size(); ++c) csv << (c ? "," : "") << row[c];
     csv << "\n";
   }
-  if (!csv) throw std::runtime_error("cannot write '" + path + "'");
+  if (!csv) throw OutputError("cannot write '" + path + "'");
 }
 
 }  // namespace sph

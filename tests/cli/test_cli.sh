@@ -45,4 +45,34 @@ kill -TERM $pid; wait $pid; code=$?
 [ "$code" = 6 ] && grep -q '"status": "interrupted"' "$tmp/s/summary.json" && [ "$(wc -l <"$tmp/s/gauges.csv")" -gt 1 ] \
   && echo "ok: exit 6 and results after SIGTERM" || { echo "FAIL: SIGTERM gave exit $code"; cat "$tmp/sig"; fail=1; }
 expect 5 "cannot create output folder" -- "$sphflume" run "$scenes/dam_break.json" --set run.end_time=0.01 --out /proc/nope
+
+# Every other way a run can end has its own exit code, message and summary status, and keeps
+# the samples so far. has_outcome DIR STATUS MIN_LINES: the summary's status and the samples.
+has_outcome() {
+  grep -q "\"status\": \"$2\"" "$1/summary.json" || { echo "FAIL: $1/summary.json lacks status '$2'"; cat "$1/summary.json"; fail=1; }
+  [ "$(wc -l <"$1/gauges.csv")" -ge "$3" ] || { echo "FAIL: $1 lost the samples so far"; fail=1; }
+}
+# A frame that cannot be written (its name taken by a folder): exit 5, summary and samples written.
+mkdir -p "$tmp/fw/frames/particles_00001.vtk"
+expect 5 "cannot write frame" -- "$sphflume" run "$scenes/dam_break.json" --frames --set run.end_time=0.02 --set run.output_interval=0.01 --out "$tmp/fw"
+has_outcome "$tmp/fw" "output failed" 3
+# A summary that cannot be written: exit 5, the samples still written.
+mkdir -p "$tmp/sw/summary.json"
+expect 5 "cannot write $tmp/sw/summary.json" -- "$sphflume" run "$scenes/dam_break.json" --set run.end_time=0.01 --out "$tmp/sw"
+[ "$(wc -l <"$tmp/sw/gauges.csv")" -gt 2 ] || { echo "FAIL: samples lost when the summary could not be written"; fail=1; }
+# Host memory that runs out for real (a 150 MB address-space limit against a scene that needs
+# about 270 MB): exit 7 with the size needed, whether it runs out in generation or in the run.
+(ulimit -v 150000; expect 7 "need about 271 MiB" -- timeout 120 "$sphflume" run "$scenes/dam_break.json" --threads 1 --set dp=0.0003 \
+  --set run.end_time=0.0001 --out "$tmp/hm"; exit $fail) || fail=1
+grep -q '"status": "out of memory"' "$tmp/hm/summary.json" || { echo "FAIL: no out-of-memory summary"; fail=1; }
+# Failures injected at the first progress report, about a second into a long run.
+injected() {  # injected KIND CODE STATUS MESSAGE-FRAGMENT
+  expect "$2" "$4" -- env SPHFLUME_INJECT_FAULT="$1" "$sphflume" run "$scenes/dam_break.json" --set run.end_time=60 --out "$tmp/i_$1"
+  has_outcome "$tmp/i_$1" "$3" 3
+}
+injected backend 8 "backend failed" "the backend failed during the run: injected: CUDA backend"
+injected device_memory 7 "out of memory" "out of device memory for 1000 particles"
+injected host_memory 7 "out of memory" "out of memory on the CPU: the scene's about 2.23e+03 particles need about"
+injected logic 9 "internal error" "internal error (a bug in sphflume"
+injected output 5 "output failed" "injected: cannot write frame"
 exit $fail

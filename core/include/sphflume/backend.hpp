@@ -10,6 +10,7 @@
 #include "kernels.hpp"
 #include "particles.hpp"
 #include "physics.hpp"
+#include "run_errors.hpp"
 
 namespace sph {
 
@@ -74,7 +75,7 @@ class Backend {
   // damping zones call it.
   virtual void damp(float xStart, float xEnd, float strength, float dt) {
     (void)xStart, (void)xEnd, (void)strength, (void)dt;
-    throw std::runtime_error("damping zones are not available on the " + name() + " backend; use --backend cpu");
+    throw BackendError("damping zones are not available on the " + name() + " backend; use --backend cpu");
   }
 
   // Water level at each gauge and pressure at each probe for the current state, with

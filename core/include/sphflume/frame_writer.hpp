@@ -13,7 +13,7 @@ class FrameWriter {
  public:
   explicit FrameWriter(std::string folder);  // creates folder/frames
   // Writes one frame and rewrites folder/particles.pvd to list every frame so far; throws
-  // std::runtime_error when a file cannot be written.
+  // OutputError (run_errors.hpp) when a file cannot be written.
   void write(double time, const ParticleSet<2>& particles, const std::vector<float>& pressure);
 
  private:
