@@ -13,13 +13,14 @@ add_executable(sphflume_unit_tests
   unit/test_instability.cpp
   unit/test_gauges.cpp
   unit/test_stability.cpp
-  unit/test_standing_wave.cpp)
+  unit/test_standing_wave.cpp
+  unit/test_fluid_audit.cpp)
 target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes"
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
-foreach(suite Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
+foreach(suite FluidAudit Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
               StandingWave)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)

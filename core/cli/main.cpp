@@ -160,11 +160,11 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["particle_steps_per_s"] = sim.wallSeconds() > 0 ? particleSteps / sim.wallSeconds() : 0.0;
   s["interactions_per_step"] = sim.interactionsPerStep();
   s["sample_seconds"] = sim.sampleSeconds();
-  s["mass_initial"] = sim.initialFluidMass();
+  s["volume_initial"] = sim.initialFluidVolume();
   try {
-    s["mass_final"] = sim.fluidMass();
+    s["volume_final"] = sim.fluidVolume();
   } catch (const std::exception&) {  // the backend that failed cannot hand its particles back
-    s["mass_final"] = nullptr;
+    s["volume_final"] = nullptr;
   }
   s["warnings"] = sim.scene().warnings;
   try {

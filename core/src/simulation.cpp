@@ -88,6 +88,7 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   particles_ = std::move(g.particles);
   constants_ = g.constants;
   fluidCount_ = particles_.countOfType(kParticleFluid);
+  initialVolume_ = fluidVolume();
   config_ = backendConfig(scene_, constants_, particles_);
   backend_ = makeBackend(choice, config_, backendReason_);
   backend_->upload(particles_);
@@ -214,15 +215,19 @@ std::vector<float> Simulation::pressures() {
   return p;
 }
 
-double Simulation::fluidMass() {
+double Simulation::fluidVolume() {
   const ParticleSet<2>& ps = particles();
-  size_t inside = 0;
-  for (size_t i = 0; i < ps.size(); ++i) {
-    if (ps.type[i] != kParticleFluid) continue;
-    const Vec<2>& r = ps.pos[i];
-    inside += r[0] >= config_.domainMin[0] && r[0] <= config_.domainMax[0] && r[1] >= config_.domainMin[1] && r[1] <= config_.domainMax[1];
-  }
-  return double(inside) * constants_.mass;
+  double v = 0.0;
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) v += constants_.mass / double(ps.rho[i]);
+  return v;
+}
+
+ParticleSet<2> Simulation::freshParticles() {
+  ParticleSet<2> ps = particles_;
+  std::fill(ps.pos.begin(), ps.pos.end(), Vec<2>{{NAN, NAN}});
+  backend_->download(ps);
+  return ps;
 }
 
 void Simulation::sample() {

@@ -31,7 +31,7 @@ grep -q '"status": "unstable"' "$tmp/u/summary.json" || { echo "FAIL: no unstabl
 [ "$(wc -l <"$tmp/u/gauges.csv")" -gt 2 ] || { echo "FAIL: samples before the stop were lost"; fail=1; }
 # A short real run writes the summary and the gauge table.
 expect 0 "results in" -- "$sphflume" run "$scenes/dam_break.json" --backend cpu --set run.end_time=0.02 --out "$tmp/r"
-for key in backend device particles fluid_particles steps sim_time wall_s particle_steps_per_s mass_initial mass_final; do
+for key in backend device particles fluid_particles steps sim_time wall_s particle_steps_per_s volume_initial volume_final; do
   grep -q "\"$key\"" "$tmp/r/summary.json" || { echo "FAIL: summary lacks $key"; fail=1; }
 done
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }

@@ -30,6 +30,7 @@
 #include <functional>
 #include <limits>
 
+#include "../unit/particle_checks.hpp"
 #include "sphflume/cuda_backend.hpp"
 #include "sphflume/gauges.hpp"
 #include "sphflume/simulation.hpp"
@@ -270,7 +271,7 @@ TEST(GpuSimulation, StillTankStaysHydrostaticLikeTheCpu) {
     EXPECT_NEAR(mg, mc, 0.002 * rho0g * d) << sc.probes[p].name;
   }
   for (size_t k = 1; k < g0; ++k) EXPECT_NEAR(rg.back()[k], d, 0.1 * sc.dp) << sc.gauges[k - 1].name;
-  EXPECT_EQ(gpu.fluidMass(), gpu.initialFluidMass());
+  expectFluidIntact(fluidReport(gpu));
   std::printf("steps: cpu %ld, gpu %ld\n", cpu.steps(), gpu.steps());
 }
 
@@ -297,7 +298,7 @@ TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
   // The front is the x of one particle, so rounding differences that grow over ~3000 steps
   // of a violent flow can move it by a particle spacing or two: allow 3 dp.
   EXPECT_LE(worstVsCpu * a, 3 * sc.dp);
-  EXPECT_EQ(gpu.fluidMass(), gpu.initialFluidMass());
+  expectFluidIntact(fluidReport(gpu));
 }
 
 // Gauges and probes on the GPU (CudaBackend::sample) against GaugeIndex on the same state,

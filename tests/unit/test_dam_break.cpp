@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "particle_checks.hpp"
 #include "sphflume/martin_moyce.hpp"
 
 namespace {
@@ -19,7 +20,7 @@ TEST(DamBreak, FrontFollowsMartinAndMoyce) {
   const std::vector<FrontPoint> points = martinMoyceComparison(sim, a);
   for (const FrontPoint& p : points) std::printf("T %.2f  Z_exp %.2f  Z_sph %.3f\n", p.T, p.zExperiment, p.zSimulated);
   EXPECT_LE(meanRelativeFrontError(points), 0.05);
-  EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
+  expectFluidIntact(fluidReport(sim));
 }
 
 }  // namespace

@@ -78,9 +78,9 @@ TEST_F(Hydrostatic, FreeSurfaceStaysFlatAtTheStillWaterDepth) {
   }
 }
 
-TEST_F(Hydrostatic, NoParticleThroughAWallAndMassUnchanged) {
+TEST_F(Hydrostatic, NoParticleThroughAWallAndEveryParticleKept) {
   EXPECT_EQ(throughWalls_, 0);
-  EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
+  expectFluidIntact(fluidReport(*sim_));
 }
 
 TEST_F(Hydrostatic, StillWaterStaysStillForSixtySeconds) {

@@ -107,16 +107,16 @@ class PlatesDamBreak : public ::testing::Test {
     insidePlates_ = watch.insidePlates, throughPlates_ = watch.throughPlates, throughGaps_ = watch.throughGaps;
     overTheTop_ = watch.overTheTop, downstream_ = watch.downstreamOfLastRow();
     fluid_ = long(sim.fluidCount());
-    massExact_ = sim.fluidMass() == sim.initialFluidMass();
+    fluidReport_ = fluidReport(sim);
     outside_ = fluidOutsideTank(sim.particles(), sc);
   }
   static long insidePlates_, throughPlates_, throughGaps_, overTheTop_, downstream_, fluid_, outside_;
-  static bool massExact_;
+  static FluidReport fluidReport_;
 };
 long PlatesDamBreak::insidePlates_ = 0, PlatesDamBreak::throughPlates_ = 0, PlatesDamBreak::throughGaps_ = 0,
      PlatesDamBreak::overTheTop_ = 0, PlatesDamBreak::downstream_ = 0, PlatesDamBreak::fluid_ = 0,
      PlatesDamBreak::outside_ = 0;
-bool PlatesDamBreak::massExact_ = false;
+FluidReport PlatesDamBreak::fluidReport_{};
 
 TEST_F(PlatesDamBreak, NoFluidParticleEverCrossesAPlate) {
   std::printf("crossings: %ld through gaps, %ld over the top, %ld through plates; %ld particle-checks inside a plate\n",
@@ -124,7 +124,7 @@ TEST_F(PlatesDamBreak, NoFluidParticleEverCrossesAPlate) {
   EXPECT_EQ(throughPlates_, 0);
   EXPECT_EQ(insidePlates_, 0);
   EXPECT_EQ(outside_, 0);
-  EXPECT_TRUE(massExact_);
+  expectFluidIntact(fluidReport_);
 }
 
 TEST_F(PlatesDamBreak, TheWaterGoesThroughTheGaps) {
@@ -140,7 +140,7 @@ TEST_F(PlatesDamBreak, TheWaterGoesThroughTheGaps) {
 // ---------------------------------------------------------------------------------------
 // A wave at 92 % of Miche's breaking limit (H = 2.8 m, T = 4 s, d = 6 m) on two rows of
 // variant B's plates, at dp = 0.2 m (states/scenes/breakwater_near_breaking.json).
-TEST(NearBreakingWaveOnPlates, RunsThroughWithMassExactAndNoFluidThroughAPlate) {
+TEST(NearBreakingWaveOnPlates, RunsThroughWithEveryParticleAndNoFluidThroughAPlate) {
   const Scene sc = sceneWith(SPHFLUME_SCENES "/breakwater_near_breaking.json");
   const PistonWave& wave = *sc.solids.at(1).motion->wave;
   ASSERT_GT(wave.wave.height, 0.9 * micheLimitHeight(wave.wave)) << "the case must be near breaking";
@@ -157,7 +157,7 @@ TEST(NearBreakingWaveOnPlates, RunsThroughWithMassExactAndNoFluidThroughAPlate) 
   EXPECT_EQ(watch.throughPlates, 0);
   EXPECT_EQ(watch.insidePlates, 0);
   EXPECT_GT(watch.throughGaps, 0) << "the wave must drive water through the gaps";
-  EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
+  expectFluidIntact(fluidReport(sim));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -218,7 +218,7 @@ TEST(WallImpact, FinitePressurePeakNoBlowUpNothingThroughTheWall) {
   // No blow-up: a dissipative flow released from rest never gains energy.
   EXPECT_LE(maxEnergy, budget);
   EXPECT_EQ(fluidOutsideTank(sim.particles(), sc), 0);
-  EXPECT_EQ(sim.fluidMass(), sim.initialFluidMass());
+  expectFluidIntact(fluidReport(sim));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -282,8 +282,8 @@ Scene* LongSloshing::scene_ = nullptr;
 Simulation* LongSloshing::sim_ = nullptr;
 double LongSloshing::noiseEarly_ = 0.0, LongSloshing::noiseLate_ = 0.0;
 
-TEST_F(LongSloshing, MassExactAndNothingThroughAWall) {
-  EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
+TEST_F(LongSloshing, EveryParticleKeptAndNothingThroughAWall) {
+  expectFluidIntact(fluidReport(*sim_));
   EXPECT_EQ(fluidOutsideTank(sim_->particles(), *scene_), 0);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "particle_checks.hpp"
 #include "sphflume/simulation.hpp"
 #include "sphflume/wave_analysis.hpp"
 #include "sphflume/wave_theory.hpp"
@@ -79,8 +80,8 @@ TEST_F(WaveFlume, AbsorberReflectsUnderTenPercent) {
   EXPECT_LE(r.coefficient, 0.10);
 }
 
-TEST_F(WaveFlume, MassExactAndNoWaterBehindThePiston) {
-  EXPECT_EQ(sim_->fluidMass(), sim_->initialFluidMass());
+TEST_F(WaveFlume, EveryParticleKeptAndNoWaterBehindThePiston) {
+  expectFluidIntact(fluidReport(*sim_));
   const ParticleSet<2>& ps = sim_->particles();
   const double back = scene_->solids[1].shape.min[0];  // the piston's back face at rest
   for (size_t i = 0; i < ps.size(); ++i)

@@ -58,9 +58,13 @@ class Simulation {
   const SampleTable& samples() const { return samples_; }
   // Where the samples are taken (the scene's gauges and probes, and the level scan's range).
   const SamplePoints& samplePoints() const { return samplePoints_; }
-  // Fluid mass inside the domain now (kg per metre of flume width in 2-D).
-  double fluidMass();
-  double initialFluidMass() const { return fluidCount_ * constants_.mass; }
+  // Fluid volume now, sum of m / rho over the fluid particles (m^2 in 2-D: m^3 per metre of
+  // flume width). Particle mass is constant, so this, not the mass, shows a leak or a drift.
+  double fluidVolume();
+  double initialFluidVolume() const { return initialVolume_; }
+  // The backend's particles downloaded into a copy whose positions start as NaN: a particle
+  // the backend lost (or holds twice, so that another is lost) stays NaN. For checks.
+  ParticleSet<2> freshParticles();
   // Pressure from the equation of state for each particle of particles().
   std::vector<float> pressures();
 
@@ -79,7 +83,7 @@ class Simulation {
   std::unique_ptr<Backend<2>> backend_;
   std::string backendReason_;
   SamplePoints samplePoints_;
-  double time_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0;
+  double time_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0, initialVolume_ = 0.0;
   long steps_ = 0;
   SampleTable samples_;
 };
