@@ -7,8 +7,8 @@ if(NOT SPHFLUME_PVBATCH)
   return()
 endif()
 
-set(sphflume_pvbatch_data "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-  "Folder holding dualsphysics-dambreak2d/ (other codes' particles for the filter tests)")
+# Other codes' particles for the filter tests, shipped with the sources so no test skips.
+set(sphflume_pvbatch_data "${PROJECT_SOURCE_DIR}/tests/data")
 
 function(sphflume_pvbatch_test name)
   cmake_parse_arguments(arg "RENDER" "TIMEOUT" "" ${ARGN})

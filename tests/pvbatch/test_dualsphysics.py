@@ -1,6 +1,7 @@
 # The filters on another code's particles: DualSPHysics 5.4 PartVTK files of a 2-D dam break
 # (column 1 m x 2 m, dp 0.02 m, h = sqrt(2) dp, Wendland), arrays Vel, Rhop, Press, Type
-# (3 = fluid), Mk. At t = 0 the water is still: level 2 m, hydrostatic wall pressure.
+# (3 = fluid), Mk. At t = 0 the water is still: level 2 m, hydrostatic wall pressure; at
+# t = 0.6 s the column has collapsed. The two frames are shipped in tests/data.
 import glob
 import os
 import sphtest as T
@@ -9,10 +10,8 @@ from paraview.simple import *
 a = T.args()
 folder = os.path.join(a.data, "dualsphysics-dambreak2d")
 files = sorted(glob.glob(os.path.join(folder, "PartAll_*.vtk")))
-if not files:
-    print("no DualSPHysics files in", folder)
-    raise SystemExit(T.SKIP)
 T.load(a, globals())
+T.check(len(files) >= 2, "the shipped DualSPHysics frames (t = 0 and 0.6 s) are in %s (found %d)" % (folder, len(files)))
 rho0, g, dp = 1000.0, 9.81, 0.02
 h, mass, d = 2 ** 0.5 * dp, rho0 * dp * dp, 2.0
 reader = LegacyVTKReader(FileNames=files)
