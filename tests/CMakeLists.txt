@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(sphflume_unit_tests
   unit/test_kernels.cpp
@@ -14,17 +15,19 @@ add_executable(sphflume_unit_tests
   unit/test_gauges.cpp
   unit/test_stability.cpp
   unit/test_standing_wave.cpp
-  unit/test_fluid_audit.cpp)
-target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core GTest::gtest_main)
+  unit/test_fluid_audit.cpp
+  unit/test_scene_fuzz.cpp)
+target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes"
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
-foreach(suite FluidAudit Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
+foreach(suite FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
               StandingWave)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
 endforeach()
+set_tests_properties(SceneFuzz PROPERTIES TIMEOUT 60)  # a hang in the reader fails, not stalls, CI
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
 

@@ -26,6 +26,9 @@ class Parser {
   explicit Parser(const std::string& s) : s_(s) {}
 
   NodePtr parseAll() {
+    // Parsing, evaluating and freeing a formula all recurse once per level of nesting or per
+    // operator: bounded here, a formula can never overflow the stack.
+    if (s_.size() > kMaxLength) fail("is longer than " + std::to_string(kMaxLength) + " characters");
     NodePtr n = expr();
     skipSpace();
     if (pos_ != s_.size()) fail("unexpected '" + std::string(1, s_[pos_]) + "'");
@@ -34,7 +37,8 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::invalid_argument("formula \"" + s_ + "\": " + what + " at character " + std::to_string(pos_ + 1));
+    const std::string shown = s_.size() > 80 ? s_.substr(0, 77) + "..." : s_;
+    throw std::invalid_argument("formula \"" + shown + "\": " + what + " at character " + std::to_string(pos_ + 1));
   }
   void skipSpace() {
     while (pos_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[pos_]))) ++pos_;
@@ -76,7 +80,12 @@ class Parser {
       }
     }
   }
-  NodePtr unary() {
+  NodePtr unary() {  // every recursion (parentheses, signs, powers) passes here
+    struct Level {
+      int& depth;
+      ~Level() { --depth; }
+    } level{++depth_};
+    if (depth_ > kMaxDepth) fail("nests deeper than " + std::to_string(kMaxDepth) + " levels");
     if (accept('-')) {
       NodePtr a = unary();
       return make([a](double t) { return -a->eval(t); });
@@ -146,8 +155,11 @@ class Parser {
     fail("unknown function '" + name + "'");
   }
 
+  static constexpr size_t kMaxLength = 1000;
+  static constexpr int kMaxDepth = 100;
   const std::string& s_;
   size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -421,12 +421,23 @@ void readDamping(FieldReader& r, Scene& sc) {
   }
 }
 
-void checkUniqueColumns(const Scene& sc) {
+// Gauge and probe names are the columns of gauges.csv. The scene's own come first (listed
+// gauges and probes), then those its breakwaters add, named after the breakwater.
+void checkUniqueColumns(const Scene& sc, size_t listedGauges, size_t listedProbes) {
   std::set<std::string> columns{"time"};
-  for (const Gauge& g : sc.gauges)
-    if (!columns.insert(g.name).second) throw SceneError("gauge name '" + g.name + "' is used twice or reserved; names must be unique");
-  for (const Probe& p : sc.probes)
-    if (!columns.insert(p.name).second) throw SceneError("probe name '" + p.name + "' is used twice or reserved; names must be unique");
+  auto fieldOf = [&](const std::string& list, size_t i, size_t listed, const std::string& name) {
+    if (i < listed) return list + "." + std::to_string(i) + ".name";
+    for (size_t b = 0; b < sc.breakwaters.size(); ++b)
+      if (name.find(sc.breakwaters[b].name + "_row") != std::string::npos) return "breakwaters." + std::to_string(b) + ".name";
+    return std::string("breakwaters");
+  };
+  auto add = [&](const std::string& list, size_t i, size_t listed, const std::string& name) {
+    if (!columns.insert(name).second)
+      throw SceneError("scene field '" + fieldOf(list, i, listed, name) + "' makes the column '" + name +
+                       "' a second time (or names it 'time'): give every gauge, probe and breakwater its own name");
+  };
+  for (size_t i = 0; i < sc.gauges.size(); ++i) add("gauges", i, listedGauges, sc.gauges[i].name);
+  for (size_t i = 0; i < sc.probes.size(); ++i) add("probes", i, listedProbes, sc.probes[i].name);
 }
 
 const json kEmptyObject = json::object();
@@ -497,9 +508,10 @@ Scene buildScene(const json& root, const std::string& source) {
       g.fail("point", "[" + fmt(probe.point[0]) + ", " + fmt(probe.point[1]) + "] is outside the domain");
     sc.probes.push_back(probe);
   }
+  const size_t listedGauges = sc.gauges.size(), listedProbes = sc.probes.size();
   readBreakwaters(r, sc);
   readDamping(r, sc);
-  checkUniqueColumns(sc);
+  checkUniqueColumns(sc, listedGauges, listedProbes);
   checkResolution(sc);
   return sc;
 }
@@ -566,6 +578,14 @@ Scene readSceneText(const std::string& text, const std::vector<Override>& overri
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     throw SceneError("scene " + source + " is not valid JSON: " + e.what());
+  } catch (const json::out_of_range& e) {  // a number beyond a double, e.g. 1e999: say where it is
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
+    const size_t line = 1 + size_t(std::count(text.begin(), text.begin() + long(std::min(at, text.size())), '\n'));
+    const size_t column = at == std::string::npos ? 0 : at - (at == 0 ? 0 : text.rfind('\n', at - 1) + 1) + 1;
+    throw SceneError("scene " + source + " is not valid JSON: " + what + " at line " + std::to_string(line) + ", column " +
+                     std::to_string(column) + ": a number beyond the range of a double");
   }
   for (const Override& o : overrides) applyOverride(root, o);
   return buildScene(root, source);

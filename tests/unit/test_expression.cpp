@@ -17,6 +17,13 @@ TEST(Expression, EvaluatesArithmeticFunctionsAndPrecedence) {
   EXPECT_DOUBLE_EQ(Expression::parse("max(t, 1e-3)")(0), 1e-3);
 }
 
+TEST(Expression, RejectsFormulasThatWouldOverflowTheStack) {
+  const std::string deep = std::string(100000, '(') + "t" + std::string(100000, ')');
+  EXPECT_THROW(Expression::parse(deep), std::invalid_argument);
+  EXPECT_THROW(Expression::parse("t" + std::string(2000, '+') + "t"), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(Expression::parse(std::string(50, '(') + "t" + std::string(50, ')'))(2.0), 2.0);
+}
+
 TEST(Expression, RejectsBadFormulasNamingThePosition) {
   for (const char* bad : {"", "1 +", "sin(t", "foo(t)", "x*2", "2 $ 3", "min(1)"}) {
     EXPECT_THROW(Expression::parse(bad), std::invalid_argument) << bad;

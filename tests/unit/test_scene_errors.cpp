@@ -61,7 +61,7 @@ TEST(SceneErrors, TankWallThinnerThanKernelSupport) {
 TEST(SceneErrors, PlateTooThinForTheLattice) { expectMessage({"solids.1.plate.thickness=0.01"}, "is less than 2 dp"); }
 TEST(SceneErrors, MovingSolidThinnerThanSupport) { expectMessage({"solids.2.box.max=[0.02, 0.6]"}, "moves but is thinner than the kernel support"); }
 TEST(SceneErrors, BadMotionFormula) { expectMessage({"solids.2.motion.x=\"0.1*sin(omega*t)\""}, "is not a valid formula of t"); }
-TEST(SceneErrors, DuplicateColumnNames) { expectMessage({"probes.0.name=g1"}, "'g1' is used twice"); }
+TEST(SceneErrors, DuplicateColumnNames) { expectMessage({"probes.0.name=g1"}, "scene field 'probes.0.name' makes the column 'g1' a second time"); }
 TEST(SceneErrors, FluidEntirelyInsideSolids) {
   expectMessage({"fluid.0.box.min=[0.0, 0.5]", "fluid.0.box.max=[0.1, 0.6]"}, "yields no fluid particle");
 }
