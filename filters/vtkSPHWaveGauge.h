@@ -4,7 +4,8 @@
  *
  * The level at a gauge x is the core's sph::GaugeIndex::waterLevel: going up the vertical
  * line x, the kernel-interpolated volume fraction of all particles first rises to 1/2
- * (bed or water) and then drops below 1/2; that height is the level. The SPH Flume
+ * (bed or water) and then drops below 1/2 for at least 2h (a thinner dry gap under a lifted
+ * flow stays in the column); that height is the level. The SPH Flume
  * source's own gauge samples use the same function, so both agree to the last digit on
  * the same particles.
  *

@@ -279,7 +279,7 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaMemcpyAsync(out.data(), sampleOut_, sizeof(double) * outCount, cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     for (int g = 0; g < gauges; ++g) {
-      LevelScan s;
+      LevelScan s(h);
       double level = std::nan("");
       for (int k = 0; k < scan; ++k)
         if (s.feed(levelScanHeight(k, pts.zMin, pts.zMax, h), out[size_t(g) * scan + k], pts.zMax, level)) break;

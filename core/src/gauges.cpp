@@ -72,7 +72,7 @@ double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
   const double reach = 2.0 * h_;
   const int count = levelScanCount(zMin, zMax, h_);
   size_t lo = 0;
-  LevelScan scan;
+  LevelScan scan(h_);
   double level = std::numeric_limits<double>::quiet_NaN();
   for (int k = 0; k < count; ++k) {
     const double z = levelScanHeight(k, zMin, zMax, h_);

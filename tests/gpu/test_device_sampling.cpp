@@ -82,7 +82,7 @@ TEST(DeviceSampling, GaugesAndProbesMatchGaugeIndexAfterParticlesStray) {
   const int scan = levelScanCount(zMin, zMax, h);
   ASSERT_FALSE(sc.gauges.empty());
   for (const Gauge& gauge : sc.gauges) {
-    LevelScan s;
+    LevelScan s(h);
     double level = NAN;
     for (int k = 0; k < scan; ++k)
       if (s.feed(levelScanHeight(k, zMin, zMax, h), volumeFractionAt(state, kern, gauge.x, levelScanHeight(k, zMin, zMax, h)), zMax, level)) break;

@@ -39,10 +39,11 @@ class ParticleSetView {
 
 // Water level at x: scanning up the vertical line from zMin in steps of h/8, the
 // kernel-interpolated volume fraction c(z) = sum_j V_j W(|r - r_j|) of all particles
-// (fluid and solid) first rises to 1/2 (the bed, or water) and then first drops below 1/2
-// again: that height, linearly interpolated, is the level. Splashes and drops above the
-// first surface are ignored, a dry bed reads as the bed's top, water up to zMax reads zMax.
-// NaN when the line meets neither bed nor water.
+// (fluid and solid) first rises to 1/2 (the bed, or water); the level is the height,
+// linearly interpolated, where it then drops below 1/2 and stays below for 2h (level_scan.hpp):
+// a dry gap thinner than the kernel support under a lifted flow does not end the column.
+// Splashes and drops more than 2h above the surface are ignored, a dry bed reads as the bed's
+// top, water up to zMax reads zMax. NaN when the line meets neither bed nor water.
 //
 // Pressure at (x, z): Shepard-normalised kernel interpolation over fluid particles,
 // sum P_j V_j W / sum V_j W. NaN when no fluid particle is within 2h.
