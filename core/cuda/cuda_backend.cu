@@ -289,7 +289,7 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaMemcpyAsync(out.data(), sampleOut_, sizeof(double) * outCount, cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     for (int g = 0; g < gauges; ++g) {
-      LevelScan s;
+      LevelScan s(h);
       double level = std::nan("");
       for (int k = 0; k < scan; ++k)
         if (s.feed(levelScanHeight(k, pts.zMin, pts.zMax, h), out[size_t(g) * scan + k], pts.zMax, level)) break;
@@ -376,7 +376,7 @@ class CudaBackend final : public Backend<2> {
       s << "CUDA backend: out of device memory for " << n_ << " particles (asked for " << (bytes >> 20) << " MiB more after "
         << (deviceBytes_ >> 20) << " MiB; " << (freeB >> 20) << " of " << (totalB >> 20) << " MiB free on " << device_
         << ", " << cudaGetErrorString(e) << "). Use a coarser dp or --backend cpu";
-      throw std::runtime_error(s.str());
+      throw OutOfDeviceMemory(s.str());
     }
     buffers_.push_back(p);
     deviceBytes_ += bytes;
