@@ -13,7 +13,8 @@ add_executable(sphflume_unit_tests
   unit/test_instability.cpp
   unit/test_gauges.cpp
   unit/test_stability.cpp
-  unit/test_standing_wave.cpp)
+  unit/test_standing_wave.cpp
+  unit/test_checkpoint.cpp)
 target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes"
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
@@ -21,11 +22,12 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
 # simulated once and shared by its checks.
 foreach(suite Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
-              StandingWave)
+              StandingWave Checkpoint)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
 endforeach()
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
+add_test(NAME cli_checkpoint_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_resume.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
 
 add_subdirectory(bench)
 

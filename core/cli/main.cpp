@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
+#include "checkpointer.hpp"
+#include "sphflume/checkpoint.hpp"
 #include "sphflume/frame_writer.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"
@@ -33,6 +35,10 @@ struct Interrupted : std::runtime_error {
 const char* kUsageText =
     "usage:\n"
     "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR] [--frames]\n"
+    "               [--checkpoint-every SECONDS]\n"
+    "  sphflume resume DIR [--end-time T] [--backend cpu|cuda|auto] [--threads N] [--checkpoint-every SECONDS]\n"
+    "           continues the run in DIR from DIR/checkpoint (written every SECONDS of simulated time,\n"
+    "           on SIGINT/SIGTERM and at the end of a run that checkpoints)\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
     "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3] [--harmonics G1,G2,G3,...]\n"
     "                  [--scene SCENE.json]\n"
@@ -48,6 +54,9 @@ struct Args {
   std::vector<sph::Override> overrides;
   sph::BackendChoice backend;
   bool frames = false;          // run: write particle frames every output interval
+  bool backendGiven = false;    // resume: otherwise the checkpoint's backend
+  double checkpointEvery = -1;  // run, resume: simulated seconds between checkpoints (< 0: not given)
+  double endTime = 0.0;         // resume: a new end time (0: the scene's)
   double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
   std::string reflection, sceneForAnalysis;  // analyze: three gauge names, the scene they are in
   std::string harmonics;                     // analyze: three or more gauge names for the bound/free split
@@ -58,7 +67,8 @@ Args parseArgs(int argc, char** argv) {
   if (argc < 3) throw std::invalid_argument("missing command or scene");
   a.command = argv[1];
   a.scene = argv[2];
-  if (a.command != "run" && a.command != "check" && a.command != "analyze") throw std::invalid_argument("unknown command '" + a.command + "'");
+  if (a.command != "run" && a.command != "resume" && a.command != "check" && a.command != "analyze") throw std::invalid_argument("unknown command '" + a.command + "'");
+  const bool runs = a.command == "run" || a.command == "resume";
   for (int i = 3; i < argc; ++i) {
     const std::string flag = argv[i];
     if (flag == "--frames" && a.command == "run") {
@@ -67,14 +77,21 @@ Args parseArgs(int argc, char** argv) {
     }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
     const std::string value = argv[++i];
-    if (flag == "--set") {
+    if (flag == "--set" && a.command != "resume") {
       a.overrides.push_back(sph::parseOverride(value));
-    } else if (flag == "--backend" && a.command == "run") {
+    } else if (flag == "--backend" && runs) {
       a.backend.request = value;
-    } else if (flag == "--threads" && a.command == "run") {
+      a.backendGiven = true;
+    } else if (flag == "--threads" && runs) {
       a.backend.threads = std::stoi(value);
     } else if (flag == "--out" && a.command == "run") {
       a.out = value;
+    } else if (flag == "--checkpoint-every" && runs) {
+      a.checkpointEvery = std::stod(value);
+      if (!(a.checkpointEvery >= 0)) throw std::invalid_argument("--checkpoint-every needs simulated seconds >= 0, got " + value);
+    } else if (flag == "--end-time" && a.command == "resume") {
+      a.endTime = std::stod(value);
+      if (!(a.endTime > 0)) throw std::invalid_argument("--end-time needs a time > 0 s, got " + value);
     } else if ((flag == "--from" || flag == "--to") && a.command == "analyze") {
       (flag == "--from" ? a.from : a.to) = std::stod(value);
     } else if (flag == "--reflection" && a.command == "analyze") {
@@ -158,8 +175,10 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   if (!summary) throw std::runtime_error("cannot write into " + dir.string());
 }
 
-int run(const Args& a, const sph::Scene& sc) {
-  const std::filesystem::path dir = a.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(a.out);
+// Runs the scene, or with from, continues the run in DIR (a.scene) from its checkpoint.
+int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullptr) {
+  const std::filesystem::path dir = from ? std::filesystem::path(a.scene)
+                                    : a.out.empty() ? std::filesystem::path("out") / sc.name : std::filesystem::path(a.out);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec || !std::filesystem::is_directory(dir)) {
@@ -168,9 +187,12 @@ int run(const Args& a, const sph::Scene& sc) {
   }
   std::unique_ptr<sph::Simulation> sim;
   try {
-    sim = std::make_unique<sph::Simulation>(sc, a.backend);
+    sim = from ? sph::resumeSimulation(*from, sc, a.backend) : std::make_unique<sph::Simulation>(sc, a.backend);
   } catch (const sph::SceneError&) {
     throw;
+  } catch (const sph::CheckpointError& e) {
+    std::cerr << "sphflume: " << e.what() << "\n";
+    return kUsage;
   } catch (const std::invalid_argument& e) {
     std::cerr << "sphflume: " << e.what() << "\n";
     return kUsage;
@@ -180,6 +202,12 @@ int run(const Args& a, const sph::Scene& sc) {
   }
   std::cerr << "sphflume: " << sim->particleCount() << " particles (" << sim->fluidCount() << " fluid), "
             << sim->backendReason() << ", device " << sim->backend().device() << "\n";
+  if (from)
+    std::cerr << "sphflume: resuming at t = " << sim->time() << " s, step " << sim->steps() << " (last time step " << sim->lastTimeStep()
+              << " s), to " << sc.run.endTime << " s\n";
+  const bool writeFrames = from ? from->frames : a.frames;
+  Checkpointer checkpoints(dir.string(), a.checkpointEvery >= 0 ? a.checkpointEvery : from ? from->checkpointEvery : 0.0, sim->time());
+  std::unique_ptr<sph::FrameWriter> frames;
   const bool tty = isatty(STDERR_FILENO);
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
@@ -192,19 +220,22 @@ int run(const Args& a, const sph::Scene& sc) {
   std::string status = "done", error;
   int code = kOk;
   try {
-    if (a.frames) {
-      sph::FrameWriter frames(dir.string());
-      const long count = long(std::floor(sc.run.endTime / sc.run.outputInterval + 1e-9));
-      frames.write(0.0, sim->particles(), sim->pressures());
-      for (long k = 1; k <= count + 1; ++k) {
-        const double t = std::min(k * sc.run.outputInterval, sc.run.endTime);
-        if (t <= sim->time()) break;
-        sim->advanceTo(t, report);
-        frames.write(t, sim->particles(), sim->pressures());
+    auto afterStep = [&] { checkpoints.afterStep(*sim, frames.get()); };
+    if (writeFrames) {
+      // Frame k at k output intervals, the last at the end time (k intervals within rounding of
+      // it count as it: 3 * 0.3 < 0.9), from the first frame not yet written.
+      frames = std::make_unique<sph::FrameWriter>(dir.string(), from ? from->frameFiles : sph::FrameWriter::FrameList{});
+      for (long k = long(frames->frames().size());; ++k) {
+        const double tk = k * sc.run.outputInterval;
+        const double t = tk >= sc.run.endTime - 1e-9 * sc.run.outputInterval ? sc.run.endTime : tk;
+        if (k > 0 && t <= frames->frames().back().first) break;
+        sim->advanceTo(t, report, afterStep);
+        frames->write(t, sim->particles(), sim->pressures());
       }
     } else {
-      sim->advanceTo(sc.run.endTime, report);
+      sim->advanceTo(sc.run.endTime, report, afterStep);
     }
+    if (checkpoints.every() > 0) checkpoints.write(*sim, frames.get());  // so that the run can be extended
   } catch (const sph::RunError& e) {
     status = "unstable";
     error = e.what();
@@ -213,6 +244,12 @@ int run(const Args& a, const sph::Scene& sc) {
     status = "interrupted";
     error = e.what();
     code = kInterrupted;
+    try {
+      checkpoints.write(*sim, frames.get());  // the state after the last whole step
+      error += "; checkpoint " + checkpoints.path() + " at t = " + std::to_string(sim->time()) + " s, go on with: sphflume resume " + dir.string();
+    } catch (const std::exception& w) {
+      error += std::string("; no checkpoint: ") + w.what();
+    }
   } catch (const std::runtime_error& e) {  // a frame could not be written
     status = "output failed";
     error = e.what();
@@ -322,6 +359,20 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::cerr << "sphflume: " << e.what() << "\n" << kUsageText;
     return kUsage;
+  }
+  if (a.command == "resume") {
+    try {
+      std::vector<sph::Override> overrides;
+      if (a.endTime > 0) overrides.push_back({"run.end_time", nlohmann::json(a.endTime).dump()});
+      const sph::Checkpoint c = sph::readCheckpoint((std::filesystem::path(a.scene) / "checkpoint").string());
+      const sph::Scene sc = sph::checkpointScene(c, overrides);
+      for (const std::string& w : sc.warnings) std::cerr << "sphflume: warning: " << w << "\n";
+      if (!a.backendGiven) a.backend.request = c.backend;
+      return run(a, sc, &c);
+    } catch (const std::exception& e) {  // CheckpointError, or a checkpoint's scene this build rejects
+      std::cerr << "sphflume: cannot resume " << a.scene << ": " << e.what() << "\n";
+      return kUsage;
+    }
   }
   if (a.command == "analyze") {
     try {

@@ -50,6 +50,16 @@ class CpuBackend final : public Backend<D> {
     }
   }
 
+  void downloadOrdered(ParticleSet<D>& ps, std::vector<unsigned>& ids) override {
+    ps.pos = pos_, ps.vel = vel_, ps.rho = rho_, ps.type = type_, ps.part = part_;
+    ids = id_;
+  }
+
+  void uploadOrdered(const ParticleSet<D>& ps, const std::vector<unsigned>& ids) override {
+    upload(ps);
+    id_ = ids;
+  }
+
   StepMaxima beginStep() override {
     StepMaxima m;
     binAndSort(m);

@@ -22,7 +22,7 @@ void putBigEndian(std::ostream& out, T value) {
 
 }  // namespace
 
-FrameWriter::FrameWriter(std::string folder) : folder_(std::move(folder)) {
+FrameWriter::FrameWriter(std::string folder, FrameList written) : folder_(std::move(folder)), frames_(std::move(written)) {
   std::filesystem::create_directories(std::filesystem::path(folder_) / "frames");
 }
 

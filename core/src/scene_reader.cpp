@@ -568,7 +568,9 @@ Scene readSceneText(const std::string& text, const std::vector<Override>& overri
     throw SceneError("scene " + source + " is not valid JSON: " + e.what());
   }
   for (const Override& o : overrides) applyOverride(root, o);
-  return buildScene(root, source);
+  Scene sc = buildScene(root, source);
+  sc.resolvedText = root.dump();
+  return sc;
 }
 
 Scene readScene(const std::string& path, const std::vector<Override>& overrides) {

@@ -168,18 +168,21 @@ void Simulation::step(double target) {
   backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
   for (const DampingZone& z : scene_.damping) backend_->damp(float(z.xStart), float(z.xEnd), float(z.strength), float(dt));
   time_ += dt;
+  lastDt_ = dt;
   ++steps_;
   particlesCurrent_ = false;
   if (time_ >= nextSample_ - 1e-12) sample();
 }
 
-void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress) {
+void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress,
+                           const std::function<void()>& afterStep) {
   const auto start = std::chrono::steady_clock::now();
   auto lastReport = start;
   auto addWall = [&] { wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   try {
     while (time_ < target - 1e-12) {
       step(target);
+      if (afterStep) afterStep();
       const auto now = std::chrono::steady_clock::now();
       if (progress && now - lastReport > std::chrono::seconds(1)) {
         lastReport = now;

@@ -2,6 +2,7 @@
 // The seam between the integrator and the hardware: a backend owns the particle state
 // (on the CPU or on a GPU) and performs the two force evaluations of each time step.
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -63,6 +64,23 @@ class Backend {
   virtual void upload(const ParticleSet<D>& particles) = 0;
   // Positions, velocities and densities in the order they were uploaded.
   virtual void download(ParticleSet<D>& particles) = 0;
+
+  // The state in the backend's storage order with each particle's generation index
+  // (ids[k]), and its inverse: a checkpoint round trip that keeps the order the next step's
+  // sums depend on. The default goes through download/upload (generation order).
+  virtual void downloadOrdered(ParticleSet<D>& ordered, std::vector<unsigned>& ids) {
+    download(ordered);
+    ids.resize(ordered.size());
+    std::iota(ids.begin(), ids.end(), 0u);
+  }
+  virtual void uploadOrdered(const ParticleSet<D>& ordered, const std::vector<unsigned>& ids) {
+    ParticleSet<D> ps = ordered;
+    for (size_t k = 0; k < ids.size(); ++k) {
+      ps.pos[ids[k]] = ordered.pos[k], ps.vel[ids[k]] = ordered.vel[k], ps.rho[ids[k]] = ordered.rho[k];
+      ps.type[ids[k]] = ordered.type[k], ps.part[ids[k]] = ordered.part[k];
+    }
+    upload(ps);
+  }
 
   // Bins the particles into cells and evaluates the rates at the current state.
   virtual StepMaxima beginStep() = 0;

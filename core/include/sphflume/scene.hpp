@@ -116,6 +116,7 @@ struct RunSettings {
 struct Scene {
   std::string name;
   std::string sourcePath;
+  std::string resolvedText;  // the JSON with the overrides applied; readSceneText of it gives this scene
   double dp = 0.0;
   Point2 domainMin{}, domainMax{};
   std::vector<FluidRegion> fluids;

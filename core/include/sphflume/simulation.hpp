@@ -10,6 +10,7 @@
 
 #include "backend.hpp"
 #include "generate.hpp"
+#include "run_state.hpp"
 #include "sample_table.hpp"
 #include "scene.hpp"
 
@@ -40,6 +41,7 @@ class Simulation {
   const std::string& backendReason() const { return backendReason_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
+  double lastTimeStep() const { return lastDt_; }
   double wallSeconds() const { return wall_; }
   double interactionsPerStep() const { return steps_ > 0 ? backend_->lastInteractions() : 0.0; }
   // Wall seconds spent sampling gauges and probes (included in wallSeconds()).
@@ -47,11 +49,19 @@ class Simulation {
   size_t particleCount() const { return particles_.size(); }
   size_t fluidCount() const { return fluidCount_; }
 
-  // Advances to time t (landing on it exactly), sampling gauges on the way. Throws RunError
-  // when the run goes unstable; the samples taken so far stay available.
-  void advanceTo(double t, const std::function<void(const Progress&)>& progress = {});
+  // Advances to time t (landing on it exactly), sampling gauges on the way; afterStep runs
+  // after every step (e.g. to write a checkpoint, which does not change the run). Throws
+  // RunError when the run goes unstable; the samples taken so far stay available.
+  void advanceTo(double t, const std::function<void(const Progress&)>& progress = {},
+                 const std::function<void()>& afterStep = {});
   // Advances by n time steps (fewer if the scene's end time comes first): for benchmarks.
   void advanceSteps(long n);
+
+  // The state to continue from (run_state.hpp), and continuing from one taken of a run of
+  // this scene: throws CheckpointError when its particles or samples are not this scene's.
+  // (simulation_state.cpp)
+  RunState state();
+  void restore(const RunState& state);
 
   // The particles at the current time, in generation order.
   const ParticleSet<2>& particles();
@@ -79,7 +89,7 @@ class Simulation {
   std::unique_ptr<Backend<2>> backend_;
   std::string backendReason_;
   SamplePoints samplePoints_;
-  double time_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0;
+  double time_ = 0.0, lastDt_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0;
   long steps_ = 0;
   SampleTable samples_;
 };

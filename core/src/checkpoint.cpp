@@ -1,0 +1,260 @@
+#include "sphflume/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <type_traits>
+
+#include <nlohmann/json.hpp>
+
+#include "sphflume/code_version.hpp"
+
+namespace sph {
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'P', 'H', 'F', 'C', 'K', 'P', 'T'};
+constexpr size_t kHeaderBytes = sizeof(kMagic) + sizeof(uint32_t) + sizeof(uint64_t);
+
+uint64_t fnv1a(const std::string& bytes) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : bytes) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// The payload, field by field in a fixed order; numbers as their bytes.
+class Writer {
+ public:
+  template <class T>
+  void put(T v) {
+    static_assert(std::is_trivially_copyable<T>::value, "plain values only");
+    out_.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void put(const std::string& s) {
+    put(uint64_t(s.size()));
+    out_ += s;
+  }
+  template <class T>
+  void put(const std::vector<T>& v) {
+    put(uint64_t(v.size()));
+    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void put(const std::vector<std::string>& v) {
+    put(uint64_t(v.size()));
+    for (const std::string& s : v) put(s);
+  }
+  const std::string& bytes() const { return out_; }
+
+ private:
+  std::string out_;
+};
+
+// Reads what Writer wrote; a length past the end is a corrupt file (the hash matched, so
+// it was written wrong or forged).
+class Reader {
+ public:
+  Reader(const std::string& bytes, const std::string& path) : in_(bytes), path_(path) {}
+  template <class T>
+  void get(T& v) {
+    take(&v, sizeof v);
+  }
+  void get(std::string& s) {
+    s.resize(count(1));
+    take(s.data(), s.size());
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    v.resize(count(sizeof(T)));
+    take(v.data(), v.size() * sizeof(T));
+  }
+  void get(std::vector<std::string>& v) {
+    v.resize(count(sizeof(uint64_t)));
+    for (std::string& s : v) get(s);
+  }
+  void finish() const {
+    if (at_ != in_.size()) throw CheckpointError("checkpoint " + path_ + " is corrupt: unread bytes after its last field");
+  }
+
+ private:
+  size_t count(size_t itemBytes) {
+    uint64_t n = 0;
+    get(n);
+    if (n > (in_.size() - at_) / itemBytes) throw CheckpointError("checkpoint " + path_ + " is corrupt: a field runs past its end");
+    return size_t(n);
+  }
+  void take(void* to, size_t n) {
+    if (n > in_.size() - at_) throw CheckpointError("checkpoint " + path_ + " is corrupt: a field runs past its end");
+    if (n) std::memcpy(to, in_.data() + at_, n);
+    at_ += n;
+  }
+  const std::string& in_;
+  std::string path_;
+  size_t at_ = 0;
+};
+
+// payload() and fromPayload() list the same fields in the same order.
+std::string payload(const Checkpoint& c) {
+  Writer w;
+  const RunState& s = c.state;
+  w.put(c.codeVersion), w.put(c.sceneText), w.put(c.sceneSource), w.put(c.backend);
+  w.put(c.checkpointEvery), w.put(uint8_t(c.frames));
+  w.put(uint64_t(c.frameFiles.size()));
+  for (const auto& [t, file] : c.frameFiles) w.put(t), w.put(file);
+  w.put(s.time), w.put(s.lastDt), w.put(int64_t(s.steps)), w.put(s.nextSample), w.put(s.wallSeconds), w.put(s.sampleSeconds);
+  w.put(s.samples.columns);
+  w.put(uint64_t(s.samples.rows.size()));
+  for (const std::vector<double>& row : s.samples.rows) w.put(row);
+  const ParticleSet<2>& p = s.particles;
+  w.put(p.partNames), w.put(p.pos), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.ids);
+  return w.bytes();
+}
+
+Checkpoint fromPayload(const std::string& bytes, const std::string& path) {
+  Reader r(bytes, path);
+  Checkpoint c;
+  RunState& s = c.state;
+  uint8_t frames = 0;
+  uint64_t count = 0;
+  r.get(c.codeVersion), r.get(c.sceneText), r.get(c.sceneSource), r.get(c.backend);
+  r.get(c.checkpointEvery), r.get(frames);
+  c.frames = frames != 0;
+  r.get(count);
+  for (uint64_t k = 0; k < count; ++k) {
+    std::pair<double, std::string> f;
+    r.get(f.first), r.get(f.second);
+    c.frameFiles.push_back(std::move(f));
+  }
+  int64_t steps = 0;
+  r.get(s.time), r.get(s.lastDt), r.get(steps), r.get(s.nextSample), r.get(s.wallSeconds), r.get(s.sampleSeconds);
+  s.steps = long(steps);
+  r.get(s.samples.columns);
+  r.get(count);
+  for (uint64_t k = 0; k < count; ++k) {
+    std::vector<double> row;
+    r.get(row);
+    s.samples.rows.push_back(std::move(row));
+  }
+  ParticleSet<2>& p = s.particles;
+  r.get(p.partNames), r.get(p.pos), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.ids);
+  r.finish();
+  return c;
+}
+
+// Data on the disk before the rename, so the new name never points at a half-written file.
+void syncFile(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0 || ::fsync(fd) != 0) {
+    if (fd >= 0) ::close(fd);
+    throw CheckpointError("cannot write checkpoint " + path + " to disk");
+  }
+  ::close(fd);
+}
+
+}  // namespace
+
+void writeCheckpoint(const Checkpoint& c, const std::string& path) {
+  const std::string body = payload(c);
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    const uint32_t version = kCheckpointFormatVersion;
+    const uint64_t bytes = body.size(), hash = fnv1a(body);
+    out.write(kMagic, sizeof kMagic);
+    out.write(reinterpret_cast<const char*>(&version), sizeof version);
+    out.write(reinterpret_cast<const char*>(&bytes), sizeof bytes);
+    out.write(body.data(), std::streamsize(body.size()));
+    out.write(reinterpret_cast<const char*>(&hash), sizeof hash);
+    out.close();
+    if (!out) throw CheckpointError("cannot write checkpoint " + temporary);
+  }
+  syncFile(temporary);
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) throw CheckpointError("cannot rename " + temporary + " to " + path + ": " + ec.message());
+}
+
+Checkpoint readCheckpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CheckpointError("no checkpoint " + path + " (a run writes one with --checkpoint-every, or when interrupted)");
+  std::stringstream all;
+  all << in.rdbuf();
+  const std::string file = all.str();
+  if (file.size() < sizeof kMagic || std::memcmp(file.data(), kMagic, sizeof kMagic) != 0)
+    throw CheckpointError(path + " is not an sph-flume checkpoint (it does not start with SPHFCKPT)");
+  if (file.size() < kHeaderBytes) throw CheckpointError("checkpoint " + path + " is truncated: it ends inside its header");
+  uint32_t version = 0;
+  uint64_t bytes = 0, hash = 0;
+  std::memcpy(&version, file.data() + sizeof kMagic, sizeof version);
+  std::memcpy(&bytes, file.data() + sizeof kMagic + sizeof version, sizeof bytes);
+  if (version != kCheckpointFormatVersion)
+    throw CheckpointError("checkpoint " + path + " has format version " + std::to_string(version) + "; this sph-flume (" + codeVersion() +
+                          ") reads version " + std::to_string(kCheckpointFormatVersion) + ": resume it with the build that wrote it");
+  const uint64_t expected = kHeaderBytes + bytes + sizeof hash;
+  if (file.size() < expected)
+    throw CheckpointError("checkpoint " + path + " is truncated: " + std::to_string(file.size()) + " bytes of " + std::to_string(expected));
+  if (file.size() > expected)
+    throw CheckpointError("checkpoint " + path + " is corrupt: " + std::to_string(file.size() - expected) + " bytes after its end");
+  const std::string body = file.substr(kHeaderBytes, bytes);
+  std::memcpy(&hash, file.data() + kHeaderBytes + bytes, sizeof hash);
+  if (fnv1a(body) != hash) throw CheckpointError("checkpoint " + path + " is corrupt: its checksum does not match its contents");
+  return fromPayload(body, path);
+}
+
+std::string codeVersion() { return SPHFLUME_CODE_VERSION; }
+
+Checkpoint checkpointOf(Simulation& sim) {
+  Checkpoint c;
+  c.codeVersion = codeVersion();
+  c.sceneText = sim.scene().resolvedText;
+  c.sceneSource = sim.scene().sourcePath;
+  c.backend = sim.backend().name();
+  c.state = sim.state();
+  return c;
+}
+
+Scene checkpointScene(const Checkpoint& c, const std::vector<Override>& overrides) {
+  Scene sc = readSceneText(c.sceneText, overrides, c.sceneSource);
+  if (c.codeVersion != codeVersion())
+    sc.warnings.push_back("the checkpoint was written by sph-flume " + c.codeVersion + ", this is " + codeVersion() +
+                          ": the resumed run need not repeat the uninterrupted one digit for digit");
+  return sc;
+}
+
+namespace {
+
+// The first field (a JSON pointer) in which two resolved scenes differ, beyond the end time
+// and the output interval, which a resumed run may change; empty when there is none.
+std::string sceneDifference(const std::string& checkpointText, const std::string& sceneText) {
+  nlohmann::json a = nlohmann::json::parse(checkpointText), b = nlohmann::json::parse(sceneText);
+  for (nlohmann::json* j : {&a, &b})
+    if (j->contains("run") && (*j)["run"].is_object()) (*j)["run"].erase("end_time"), (*j)["run"].erase("output_interval");
+  const nlohmann::json patch = nlohmann::json::diff(a, b);
+  if (patch.empty()) return {};
+  const std::string field = patch[0].value("path", std::string("/"));
+  const nlohmann::json::json_pointer at(field);
+  std::ostringstream s;
+  s << field << " is " << (a.contains(at) ? a[at].dump() : "absent") << " in the checkpoint, " << (b.contains(at) ? b[at].dump() : "absent")
+    << " in the scene";
+  return s.str();
+}
+
+}  // namespace
+
+std::unique_ptr<Simulation> resumeSimulation(const Checkpoint& c, const Scene& scene, const BackendChoice& choice) {
+  const std::string difference = sceneDifference(c.sceneText, scene.resolvedText);
+  if (!difference.empty())
+    throw CheckpointError("the scene " + scene.sourcePath + " no longer matches the checkpoint's (" + c.sceneSource + "): " + difference);
+  if (c.state.time > scene.run.endTime + 1e-12)
+    throw CheckpointError("the checkpoint is at t = " + std::to_string(c.state.time) + " s, past the end time " +
+                          std::to_string(scene.run.endTime) + " s; give a later end time");
+  auto sim = std::make_unique<Simulation>(scene, choice);
+  sim->restore(c.state);
+  return sim;
+}
+
+}  // namespace sph
