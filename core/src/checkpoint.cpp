@@ -245,10 +245,14 @@ std::string sceneDifference(const std::string& checkpointText, const std::string
 
 }  // namespace
 
-std::unique_ptr<Simulation> resumeSimulation(const Checkpoint& c, const Scene& scene, const BackendChoice& choice) {
+void requireSameScene(const Checkpoint& c, const Scene& scene) {
   const std::string difference = sceneDifference(c.sceneText, scene.resolvedText);
   if (!difference.empty())
     throw CheckpointError("the scene " + scene.sourcePath + " no longer matches the checkpoint's (" + c.sceneSource + "): " + difference);
+}
+
+std::unique_ptr<Simulation> resumeSimulation(const Checkpoint& c, const Scene& scene, const BackendChoice& choice) {
+  requireSameScene(c, scene);
   if (c.state.time > scene.run.endTime + 1e-12)
     throw CheckpointError("the checkpoint is at t = " + std::to_string(c.state.time) + " s, past the end time " +
                           std::to_string(scene.run.endTime) + " s; give a later end time");

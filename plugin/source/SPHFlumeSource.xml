@@ -8,7 +8,8 @@
         produces the particles at the scene's output times. Moving to a later time advances the
         run; frames already computed are kept (within FrameMemoryBudget) so going back is
         instant; an earlier frame that is no longer kept is recomputed from t = 0. Changing any
-        property restarts the run. Output 0: particles in the x-z plane (y = 0) with Velocity,
+        property restarts the run. With a CheckpointFile the run starts from that checkpoint
+        (a long run resumed in the GUI or pvbatch). Output 0: particles in the x-z plane (y = 0) with Velocity,
         Pressure, Density, Type (0 fluid, 1 fixed boundary, 2 moving boundary) and Part (see the
         field array PartNames). Output 1: the gauge levels and probe pressures sampled by the
         run so far, with a time column.
@@ -23,6 +24,23 @@
         <Documentation>
           The scene (JSON): domain, fluid regions, solids and their motion, gauges, probes,
           physics and run settings. Examples are in states/scenes/.
+        </Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="CheckpointFile" command="SetCheckpointFile" number_of_elements="1"
+                            default_values="" panel_visibility="default">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser file_description="sph-flume checkpoint"/>
+        </Hints>
+        <Documentation>
+          Optional: a checkpoint (DIR/checkpoint, written by sphflume run --checkpoint-every
+          SECONDS, on SIGINT/SIGTERM, or by sphflume resume) to start the run from instead of
+          t = 0. The scene and its properties must be those of the checkpointed run; EndTime and
+          OutputInterval may differ (a later EndTime goes on past the run's end). Output times
+          before the checkpoint are computed from t = 0. A truncated, corrupt or foreign file, or
+          a scene that no longer matches it (the first differing field is named), is an error.
+          On the same backend the run continues digit for digit as if it had never stopped.
         </Documentation>
       </StringVectorProperty>
 
@@ -109,6 +127,10 @@
       <DoubleVectorProperty name="SimulationTime" command="GetSimulationTime" information_only="1">
         <SimpleDoubleInformationHelper/>
         <Documentation>The simulated time the run has reached (s).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RunStartTime" command="GetRunStartTime" information_only="1">
+        <SimpleDoubleInformationHelper/>
+        <Documentation>The time the current run started from (s): 0, or the CheckpointFile's time.</Documentation>
       </DoubleVectorProperty>
 
       <OutputPort name="Particles" index="0"/>

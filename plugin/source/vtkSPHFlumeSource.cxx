@@ -17,7 +17,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
-#include "sphflume/cell_grid.hpp"
+#include "sphflume/checkpoint.hpp"
 #include "sphflume/physics.hpp"
 #include "sphflume/scene.hpp"
 #include "sphflume/simulation.hpp"
@@ -118,6 +118,10 @@ struct vtkSPHFlumeSource::Internals
   size_t NextIndex = 0; // first output time the run has not reached yet
   double GaugeZMin = 0.0;
   int RunStarts = 0;
+  double RunStartTime = 0.0;
+
+  // The CheckpointFile's contents, read and checked against the scene when it was set.
+  std::unique_ptr<sph::Checkpoint> Checkpoint;
 
   std::map<size_t, Frame> Frames;
   unsigned long Clock = 0;
@@ -136,6 +140,8 @@ struct vtkSPHFlumeSource::Internals
   void Reset()
   {
     this->Sim.reset();
+    this->Checkpoint.reset();
+    this->RunStartTime = 0.0;
     this->NextIndex = 0;
     this->Frames.clear();
     this->Samples = sph::SampleTable{};
@@ -302,18 +308,23 @@ struct vtkSPHFlumeSource::Internals
     return pd;
   }
 
-  // The bottom of the core's gauge scan: the neighbour grid's lower edge, which the core
-  // derives from the domain and the initial particles (Simulation's makeConfig).
-  void ComputeGaugeZMin()
+  // A run from t = 0, or from the checkpoint when target is not before it; NextIndex is the
+  // first output time the new run has not passed.
+  void StartRun(double target, const sph::BackendChoice& choice)
   {
-    const sph::ParticleSet<2>& ps = this->Sim->particles();
-    double lo = this->Scene.domainMin[1];
-    for (size_t i = 0; i < ps.size(); ++i)
+    this->Sim.reset();
+    const bool resume = this->Checkpoint && this->Checkpoint->state.time <= target + 1e-12;
+    this->Sim = resume ? sph::resumeSimulation(*this->Checkpoint, this->Scene, choice)
+                       : std::make_unique<sph::Simulation>(this->Scene, choice);
+    this->RunStartTime = this->Sim->time();
+    this->NextIndex = 0;
+    while (this->NextIndex < this->Times.size() && this->Times[this->NextIndex] < this->RunStartTime - 1e-12)
     {
-      lo = std::min(lo, double(ps.pos[i][1]));
+      ++this->NextIndex;
     }
-    const double cell = 2.0 * this->Sim->constants().h * (1.0 + sph::kNeighbourSkin);
-    this->GaugeZMin = double(float(lo - cell));
+    ++this->RunStarts;
+    // The bottom of the core's gauge scan, for the filters.
+    this->GaugeZMin = this->Sim->samplePoints().zMin;
   }
 };
 
@@ -321,6 +332,7 @@ vtkStandardNewMacro(vtkSPHFlumeSource);
 
 vtkSPHFlumeSource::vtkSPHFlumeSource()
   : SceneFile(nullptr)
+  , CheckpointFile(nullptr)
   , Dp(0.0)
   , EndTime(0.0)
   , OutputInterval(0.0)
@@ -336,6 +348,7 @@ vtkSPHFlumeSource::vtkSPHFlumeSource()
 vtkSPHFlumeSource::~vtkSPHFlumeSource()
 {
   this->SetSceneFile(nullptr);
+  this->SetCheckpointFile(nullptr);
 }
 
 void vtkSPHFlumeSource::AddOverride(const char* keyEqualsValue)
@@ -381,6 +394,11 @@ double vtkSPHFlumeSource::GetSimulationTime()
   return this->Internal->Sim ? this->Internal->Sim->time() : 0.0;
 }
 
+double vtkSPHFlumeSource::GetRunStartTime()
+{
+  return this->Internal->RunStartTime;
+}
+
 int vtkSPHFlumeSource::FillOutputPortInformation(int port, vtkInformation* info)
 {
   if (port == 1)
@@ -408,6 +426,12 @@ int vtkSPHFlumeSource::RequestInformation(
   if (!ec)
   {
     key << stamp.time_since_epoch().count() << '\n';
+  }
+  const bool fromCheckpoint = this->CheckpointFile && *this->CheckpointFile;
+  if (fromCheckpoint)
+  {
+    const auto written = std::filesystem::last_write_time(this->CheckpointFile, ec);
+    key << "checkpoint " << this->CheckpointFile << ' ' << (ec ? 0 : written.time_since_epoch().count()) << '\n';
   }
   if (this->Dp > 0)
   {
@@ -445,6 +469,21 @@ int vtkSPHFlumeSource::RequestInformation(
   if (key.str() != in.Key)
   {
     in.Reset();
+    if (fromCheckpoint)
+    {
+      try
+      {
+        in.Checkpoint = std::make_unique<sph::Checkpoint>(sph::readCheckpoint(this->CheckpointFile));
+        sph::requireSameScene(*in.Checkpoint, scene);
+      }
+      catch (const std::exception& e)
+      {
+        vtkErrorMacro("SPH Flume: cannot start from " << this->CheckpointFile << ": " << e.what());
+        in.Key.clear();
+        in.Reset();
+        return 0;
+      }
+    }
     in.Key = key.str();
     in.Scene = scene;
     in.Times = outputTimes(scene);
@@ -516,15 +555,11 @@ int vtkSPHFlumeSource::RequestData(
       const double target = in.Times[index];
       if (!in.Sim || in.Sim->time() > target + 1e-12)
       {
-        // Not kept and behind the run: recompute from the start.
-        in.Sim.reset();
-        in.NextIndex = 0;
+        // Not kept and behind the run: recompute from the start (or the checkpoint).
         sph::BackendChoice choice;
         choice.request = backendName(this->Backend);
         choice.threads = this->Threads;
-        in.Sim = std::make_unique<sph::Simulation>(in.Scene, choice);
-        ++in.RunStarts;
-        in.ComputeGaugeZMin();
+        in.StartRun(target, choice);
       }
       const double t0 = in.Sim->time();
       this->SetProgressText("SPH Flume: running the scene");
@@ -539,10 +574,7 @@ int vtkSPHFlumeSource::RequestData(
       while (in.NextIndex <= index)
       {
         const size_t j = in.NextIndex;
-        if (j > 0)
-        {
-          in.Sim->advanceTo(in.Times[j], progress);
-        }
+        in.Sim->advanceTo(in.Times[j], progress);
         in.NextIndex = j + 1;
         in.UpdateSamples();
         vtkSmartPointer<vtkPolyData> f = in.MakeFrame("ok");
@@ -640,6 +672,7 @@ void vtkSPHFlumeSource::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SceneFile: " << (this->SceneFile ? this->SceneFile : "(none)") << "\n";
+  os << indent << "CheckpointFile: " << (this->CheckpointFile ? this->CheckpointFile : "(none)") << "\n";
   os << indent << "Dp: " << this->Dp << "\n";
   os << indent << "EndTime: " << this->EndTime << "\n";
   os << indent << "OutputInterval: " << this->OutputInterval << "\n";

@@ -13,6 +13,11 @@
  *   An earlier time that is no longer kept is recomputed by running the scene again
  *   from t = 0 (the run is deterministic), never interpolated or faked.
  * - Changing a property (or the scene file on disk) resets the run.
+ * - With a CheckpointFile (written by `sphflume run --checkpoint-every` or on a signal), a
+ *   run starts from the checkpoint instead of t = 0 whenever the time asked is not before
+ *   it: a long run goes on in the GUI or pvbatch. The scene must be the checkpoint's (same
+ *   file and overrides; EndTime and OutputInterval may differ), else it is an error naming
+ *   the first field that differs. Earlier times are computed from t = 0.
  *
  * Output 0 (vtkPolyData): the particles in the x-z plane (points (x, 0, z), metres),
  * one vertex cell each, with point arrays Velocity (3 components, m/s), Pressure (Pa),
@@ -59,6 +64,14 @@ public:
    */
   vtkSetStringMacro(SceneFile);
   vtkGetStringMacro(SceneFile);
+  ///@}
+
+  ///@{
+  /**
+   * A checkpoint of a run of this scene to start from (empty: always start at t = 0).
+   */
+  vtkSetStringMacro(CheckpointFile);
+  vtkGetStringMacro(CheckpointFile);
   ///@}
 
   ///@{
@@ -133,6 +146,11 @@ public:
    */
   double GetSimulationTime();
 
+  /**
+   * The time the current run started from (s): 0, or the checkpoint's time.
+   */
+  double GetRunStartTime();
+
 protected:
   vtkSPHFlumeSource();
   ~vtkSPHFlumeSource() override;
@@ -144,6 +162,7 @@ protected:
     vtkInformationVector* outputVector) override;
 
   char* SceneFile;
+  char* CheckpointFile;
   double Dp;
   double EndTime;
   double OutputInterval;

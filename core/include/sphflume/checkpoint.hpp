@@ -43,10 +43,13 @@ Checkpoint checkpointOf(Simulation& sim);
 // another build wrote it (a resumed run is then not bit for bit the uninterrupted one).
 Scene checkpointScene(const Checkpoint& checkpoint, const std::vector<Override>& overrides = {});
 
+// Throws CheckpointError naming the first field in which scene differs from the checkpoint's,
+// beyond run.end_time and run.output_interval (a resumed run may go further or show more frames).
+void requireSameScene(const Checkpoint& checkpoint, const Scene& scene);
+
 // A simulation continuing from the checkpoint, with scene (checkpointScene's, or one that
-// matches it) on the chosen backend. Throws CheckpointError when the scene differs from
-// the checkpoint's in more than run.end_time and run.output_interval (naming the field), or
-// when the checkpoint's particles are not the scene's.
+// passes requireSameScene) on the chosen backend. Throws CheckpointError when the scene
+// differs, ends before the checkpoint, or the checkpoint's particles are not the scene's.
 std::unique_ptr<Simulation> resumeSimulation(const Checkpoint& checkpoint, const Scene& scene, const BackendChoice& choice);
 
 // This build's version, e.g. "0.1 (46a2187)", the git revision at build time.
