@@ -127,6 +127,62 @@ class CudaBackend final : public Backend<2> {
     }
   }
 
+  // The cell order of the last sort and the cell each particle was binned into then: the
+  // next step sorts (or not) and sums exactly as it would have without the round trip.
+  void downloadOrdered(OrderedParticles<2>& out) override {
+    const bool sortsNext = n_ == 0 || orderStale() || sortEveryStep_;
+    std::vector<float2> pos(n_);
+    std::vector<float4> vrp(n_);
+    std::vector<unsigned> meta(n_);
+    out.ids.resize(n_);
+    out.sortCells.assign(sortsNext ? 0 : n_, 0u);
+    if (n_ > 0) {
+      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), s_.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), s_.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(meta.data(), s_.meta, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(out.ids.data(), s_.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      if (!sortsNext)
+        SPH_CUDA_CHECK(cudaMemcpyAsync(out.sortCells.data(), binCell_, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+    }
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    ParticleSet<2>& ps = out.set;
+    for (int k = 0; k < n_; ++k) {
+      ps.pos[k] = Vec<2>{{pos[k].x, pos[k].y}};
+      ps.vel[k] = Vec<2>{{vrp[k].x, vrp[k].y}};
+      ps.rho[k] = std::fabs(vrp[k].z);
+      ps.type[k] = uint8_t(meta[k] & kTypeMask);
+      ps.part[k] = uint16_t(meta[k] >> 2);
+    }
+  }
+
+  void uploadOrdered(const OrderedParticles<2>& in) override {
+    upload(in.set);
+    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, in.ids.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    if (n_ > 0 && in.sortCells.size() == size_t(n_)) {
+      // A gather in the stored order rebuilds the last sort's cell starts and P/rho^2, as the
+      // sort that made the order left them.
+      std::vector<unsigned> identity(n_);
+      std::iota(identity.begin(), identity.end(), 0u);
+      SPH_CUDA_CHECK(cudaMemcpyAsync(keys_[0], in.sortCells.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(vals_[0], identity.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+      SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
+      gatherKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, numCells_, keys_[0], vals_[0], s_.pos, s_.vrp, s_.meta, s_.id, star_.pos,
+                                                          star_.vrp, metaAlt_, idAlt_, cellStart_, cfg_.physics.rho0, cfg_.physics.B,
+                                                          cfg_.rhoMin, cfg_.rhoMax, dMax_);
+      SPH_CUDA_CHECK_LAUNCH("gatherKernel");
+      std::swap(s_.pos, star_.pos);
+      std::swap(s_.vrp, star_.vrp);
+      std::swap(s_.meta, metaAlt_);
+      std::swap(s_.id, idAlt_);
+      binCell_ = keys_[0];
+      needSort_ = false;
+      hostMax_->needSort = 0u;
+      lastEval_ = 2;  // as after a step: the next beginStep() sorts only if a particle strays
+      countFresh_ = true;
+    }
+    SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+  }
+
   StepMaxima beginStep() override {
     StepMaxima m;
     stepStart_ = std::chrono::steady_clock::now();

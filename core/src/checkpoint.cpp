@@ -109,8 +109,8 @@ std::string payload(const Checkpoint& c) {
   w.put(s.samples.columns);
   w.put(uint64_t(s.samples.rows.size()));
   for (const std::vector<double>& row : s.samples.rows) w.put(row);
-  const ParticleSet<2>& p = s.particles;
-  w.put(p.partNames), w.put(p.pos), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.ids);
+  const ParticleSet<2>& p = s.particles.set;
+  w.put(p.partNames), w.put(p.pos), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.particles.ids), w.put(s.particles.sortCells);
   return w.bytes();
 }
 
@@ -139,8 +139,8 @@ Checkpoint fromPayload(const std::string& bytes, const std::string& path) {
     r.get(row);
     s.samples.rows.push_back(std::move(row));
   }
-  ParticleSet<2>& p = s.particles;
-  r.get(p.partNames), r.get(p.pos), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.ids);
+  ParticleSet<2>& p = s.particles.set;
+  r.get(p.partNames), r.get(p.pos), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.particles.ids), r.get(s.particles.sortCells);
   r.finish();
   return c;
 }

@@ -50,14 +50,16 @@ class CpuBackend final : public Backend<D> {
     }
   }
 
-  void downloadOrdered(ParticleSet<D>& ps, std::vector<unsigned>& ids) override {
-    ps.pos = pos_, ps.vel = vel_, ps.rho = rho_, ps.type = type_, ps.part = part_;
-    ids = id_;
+  // The cell sort starts from this order every step: it is the state.
+  void downloadOrdered(OrderedParticles<D>& out) override {
+    out.set.pos = pos_, out.set.vel = vel_, out.set.rho = rho_, out.set.type = type_, out.set.part = part_;
+    out.ids = id_;
+    out.sortCells.clear();
   }
 
-  void uploadOrdered(const ParticleSet<D>& ps, const std::vector<unsigned>& ids) override {
-    upload(ps);
-    id_ = ids;
+  void uploadOrdered(const OrderedParticles<D>& in) override {
+    upload(in.set);
+    id_ = in.ids;
   }
 
   StepMaxima beginStep() override {

@@ -14,8 +14,8 @@ RunState Simulation::state() {
   s.wallSeconds = wall_;
   s.sampleSeconds = sampleWall_;
   s.samples = samples_;
-  s.particles.partNames = particles_.partNames;
-  backend_->downloadOrdered(s.particles, s.ids);
+  s.particles.set = particles_;
+  backend_->downloadOrdered(s.particles);
   return s;
 }
 
@@ -24,17 +24,19 @@ namespace {
 // Why the state's particles are not the ones this scene generated (empty when they are):
 // the same count and parts, and each particle of the type and part of its generation index.
 std::string particleMismatch(const ParticleSet<2>& generated, const RunState& s) {
-  const ParticleSet<2>& ps = s.particles;
+  const ParticleSet<2>& ps = s.particles.set;
+  const std::vector<unsigned>& ids = s.particles.ids;
   const size_t n = generated.size();
   std::ostringstream why;
-  if (ps.size() != n || ps.vel.size() != n || ps.rho.size() != n || ps.type.size() != n || ps.part.size() != n || s.ids.size() != n) {
+  if (ps.size() != n || ps.vel.size() != n || ps.rho.size() != n || ps.type.size() != n || ps.part.size() != n || ids.size() != n ||
+      (!s.particles.sortCells.empty() && s.particles.sortCells.size() != n)) {
     why << "it holds " << ps.size() << " particles, the scene makes " << n;
     return why.str();
   }
   if (ps.partNames != generated.partNames) return "its parts (fluid regions and solids) are not the scene's";
   std::vector<bool> seen(n, false);
   for (size_t k = 0; k < n; ++k) {
-    const unsigned i = s.ids[k];
+    const unsigned i = ids[k];
     if (i >= n || seen[i]) return "its particle order is not a permutation of the particles";
     seen[i] = true;
     if (ps.type[k] != generated.type[i] || ps.part[k] != generated.part[i]) {
@@ -51,7 +53,7 @@ void Simulation::restore(const RunState& s) {
   std::string why = particleMismatch(particles_, s);
   if (why.empty() && s.samples.columns != samples_.columns) why = "its gauge and probe columns are not the scene's";
   if (!why.empty()) throw CheckpointError("the checkpoint does not match the scene '" + scene_.name + "': " + why);
-  backend_->uploadOrdered(s.particles, s.ids);
+  backend_->uploadOrdered(s.particles);
   particlesCurrent_ = false;
   time_ = s.time;
   lastDt_ = s.lastDt;

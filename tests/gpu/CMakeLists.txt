@@ -1,6 +1,6 @@
 # CUDA backend tests (issue 3). Built in every configuration; each GPU test skips itself
 # when no usable GPU is present, so CI (no GPU) passes.
-add_executable(sphflume_gpu_tests test_gpu_backend.cpp test_device_grid.cpp test_device_sampling.cpp)
+add_executable(sphflume_gpu_tests test_gpu_backend.cpp test_gpu_checkpoint.cpp test_device_grid.cpp test_device_sampling.cpp)
 target_link_libraries(sphflume_gpu_tests PRIVATE sphflume_core GTest::gtest_main)
 # device_grid.hpp and device_sampling.hpp are plain C++: their tests run without CUDA too.
 target_include_directories(sphflume_gpu_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/cuda)

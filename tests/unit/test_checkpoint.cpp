@@ -77,13 +77,14 @@ TEST(Checkpoint, FileRoundTripKeepsEveryFieldBitForBit) {
   EXPECT_EQ(b.sampleSeconds, a.sampleSeconds);
   EXPECT_EQ(b.samples.columns, a.samples.columns);
   EXPECT_EQ(b.samples.rows, a.samples.rows);
-  EXPECT_EQ(b.particles.partNames, a.particles.partNames);
-  EXPECT_TRUE(sameBits(b.particles.pos, a.particles.pos));
-  EXPECT_TRUE(sameBits(b.particles.vel, a.particles.vel));
-  EXPECT_TRUE(sameBits(b.particles.rho, a.particles.rho));
-  EXPECT_TRUE(sameBits(b.particles.type, a.particles.type));
-  EXPECT_TRUE(sameBits(b.particles.part, a.particles.part));
-  EXPECT_TRUE(sameBits(b.ids, a.ids));
+  EXPECT_EQ(b.particles.set.partNames, a.particles.set.partNames);
+  EXPECT_TRUE(sameBits(b.particles.set.pos, a.particles.set.pos));
+  EXPECT_TRUE(sameBits(b.particles.set.vel, a.particles.set.vel));
+  EXPECT_TRUE(sameBits(b.particles.set.rho, a.particles.set.rho));
+  EXPECT_TRUE(sameBits(b.particles.set.type, a.particles.set.type));
+  EXPECT_TRUE(sameBits(b.particles.set.part, a.particles.set.part));
+  EXPECT_TRUE(sameBits(b.particles.ids, a.particles.ids));
+  EXPECT_TRUE(sameBits(b.particles.sortCells, a.particles.sortCells));
 }
 
 // The CPU backend's cell sort is stable, so its order carries from step to step; the
@@ -127,7 +128,7 @@ TEST(Checkpoint, ParticlesThatAreNotTheScenesAreRefused) {
     EXPECT_NE(m.find("does not match the scene 'dam_break': it holds"), std::string::npos) << m;
   }
   Checkpoint swapped = uninterrupted(coarseDamBreak()).midway;  // a fluid and a wall particle trade types
-  std::vector<uint8_t>& type = swapped.state.particles.type;
+  std::vector<uint8_t>& type = swapped.state.particles.set.type;
   std::swap(type.front(), *std::find_if(type.begin(), type.end(), [&](uint8_t t) { return t != type.front(); }));
   EXPECT_THROW(resumeSimulation(swapped, checkpointScene(swapped), kOneThread), CheckpointError);
 }

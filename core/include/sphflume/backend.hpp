@@ -34,6 +34,18 @@ struct PartMotion {
   Vec<D> vel;
 };
 
+// A backend's particles in its own storage order, for checkpoints: uploaded back, the next
+// step runs as if the run had never stopped (the CPU backend's stable cell sort, and the CUDA
+// backend's sums, run in the order the last step left).
+template <int D>
+struct OrderedParticles {
+  ParticleSet<D> set;         // in storage order
+  std::vector<unsigned> ids;  // ids[k]: generation index of set's k-th particle
+  // Each particle's cell at the last cell sort, for a backend that keeps one order over
+  // several steps (CUDA); empty when the next step sorts anyway.
+  std::vector<unsigned> sortCells;
+};
+
 // Why a run cannot continue.
 enum class Fault { None, NotFinite, LeftDomain, DensityOutOfRange };
 
@@ -65,19 +77,20 @@ class Backend {
   // Positions, velocities and densities in the order they were uploaded.
   virtual void download(ParticleSet<D>& particles) = 0;
 
-  // The state in the backend's storage order with each particle's generation index
-  // (ids[k]), and its inverse: a checkpoint round trip that keeps the order the next step's
-  // sums depend on. The default goes through download/upload (generation order).
-  virtual void downloadOrdered(ParticleSet<D>& ordered, std::vector<unsigned>& ids) {
-    download(ordered);
-    ids.resize(ordered.size());
-    std::iota(ids.begin(), ids.end(), 0u);
+  // The state in the backend's storage order, and its inverse: a checkpoint round trip that
+  // keeps what the next step's sums depend on. out.set comes sized and named like the upload.
+  // The default goes through download/upload (generation order).
+  virtual void downloadOrdered(OrderedParticles<D>& out) {
+    download(out.set);
+    out.ids.resize(out.set.size());
+    std::iota(out.ids.begin(), out.ids.end(), 0u);
+    out.sortCells.clear();
   }
-  virtual void uploadOrdered(const ParticleSet<D>& ordered, const std::vector<unsigned>& ids) {
-    ParticleSet<D> ps = ordered;
-    for (size_t k = 0; k < ids.size(); ++k) {
-      ps.pos[ids[k]] = ordered.pos[k], ps.vel[ids[k]] = ordered.vel[k], ps.rho[ids[k]] = ordered.rho[k];
-      ps.type[ids[k]] = ordered.type[k], ps.part[ids[k]] = ordered.part[k];
+  virtual void uploadOrdered(const OrderedParticles<D>& in) {
+    ParticleSet<D> ps = in.set;
+    for (size_t k = 0; k < in.ids.size(); ++k) {
+      const unsigned i = in.ids[k];
+      ps.pos[i] = in.set.pos[k], ps.vel[i] = in.set.vel[k], ps.rho[i] = in.set.rho[k], ps.type[i] = in.set.type[k], ps.part[i] = in.set.part[k];
     }
     upload(ps);
   }

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "particles.hpp"
+#include "backend.hpp"
 #include "sample_table.hpp"
 
 namespace sph {
@@ -24,8 +24,7 @@ struct RunState {
   SampleTable samples;
   // The particles in the backend's storage order (its cell order): the CPU backend's cell
   // sort is stable, so the next step's neighbour sums run in the order this one left.
-  ParticleSet<2> particles;
-  std::vector<unsigned> ids;  // ids[k]: generation index of the k-th particle
+  OrderedParticles<2> particles;
 };
 
 }  // namespace sph
