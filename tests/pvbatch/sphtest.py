@@ -80,6 +80,33 @@ def field(data, name):
     return a.GetValue(0)
 
 
+class ErrorLog:
+    """Collects the vtkErrorMacro messages of the proxies it listens to (listen before setting
+    properties: setting them already asks for the pipeline information)."""
+
+    def __init__(self):
+        from vtkmodules.util.misc import calldata_type
+        from vtkmodules.util.vtkConstants import VTK_STRING
+        self.heard = []
+
+        @calldata_type(VTK_STRING)
+        def on_error(obj, event, message):
+            self.heard.append(message)
+            print("error event:", " ".join(message.strip().splitlines()[1:])[:400])
+
+        self.on_error = on_error
+
+    def listen(self, proxy):
+        proxy.GetClientSideObject().AddObserver("ErrorEvent", self.on_error)
+        return proxy
+
+    def said(self):
+        """The messages heard since the last call."""
+        text = "\n".join(self.heard)
+        del self.heard[:]
+        return text
+
+
 def check(cond, message):
     if not cond:
         raise AssertionError(message)

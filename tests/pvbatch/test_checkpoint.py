@@ -8,8 +8,6 @@ import shutil
 import subprocess
 import sphtest as T
 from paraview.simple import *
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 
 a = T.args()
 if not a.cli:
@@ -33,20 +31,12 @@ with open(os.path.join(full, "gauges.csv")) as f:
 header, cli_rows = rows[0], rows[1:]
 full_steps = T.read_json(os.path.join(full, "summary.json"))["steps"]
 
-heard = []
-
-
-@calldata_type(VTK_STRING)
-def on_error(obj, event, message):
-    heard.append(message)
-    print("error event:", " ".join(message.strip().splitlines()[1:])[:400])
+errors = T.ErrorLog()
 
 
 def flume(**kw):
-    """A source of the scene whose errors land in heard (the observer first: setting the
-    properties already asks for the pipeline information)."""
-    proxy = SPHFlume()
-    proxy.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    """A source of the scene whose errors errors.said() returns."""
+    proxy = errors.listen(SPHFlume())
     for key, value in dict(SceneFile=scene, Backend="cpu", Threads=1, EndTime=end, **kw).items():
         setattr(proxy, key, value)
     return proxy
@@ -54,7 +44,7 @@ def flume(**kw):
 
 src = flume(CheckpointFile=checkpoint)
 d = T.output(src, end)
-T.check(not heard, "no error from a matching checkpoint")
+T.check(not errors.said(), "no error from a matching checkpoint")
 T.check(T.info(src, "RunStartTime") == 0.5, "the run started from the checkpoint at t = 0.5 s")
 T.check(abs(T.field(d, "SimulationTime") - end) < 1e-12 and T.field(d, "Steps") == full_steps,
         "and reached t = %g s in the uninterrupted run's %d steps" % (end, full_steps))
@@ -71,8 +61,7 @@ T.check(T.info(src, "RunStartTime") == 0.0 and T.info(src, "RunStarts") == 2 and
 
 other = flume(CheckpointFile=checkpoint, Dp=0.05)
 other.UpdatePipeline(end)
-said = "\n".join(heard)
-del heard[:]
+said = errors.said()
 T.check("no longer matches" in said and "/dp is 0.04 in the checkpoint, 0.05 in the scene" in said,
         "a scene that no longer matches the checkpoint is an error naming the field")
 
@@ -85,5 +74,5 @@ with open(damaged, "r+b") as f:
     f.write(bytes([byte[0] ^ 0xFF]))
 bad = flume(CheckpointFile=damaged)
 bad.UpdatePipeline(end)
-said = "\n".join(heard)
+said = errors.said()
 T.check("checksum does not match" in said, "a corrupt checkpoint is an error saying so")

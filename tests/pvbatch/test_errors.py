@@ -2,33 +2,19 @@
 # an unstable run the last good frame stays the output.
 import sphtest as T
 from paraview.simple import *
-from vtkmodules.util.misc import calldata_type
-from vtkmodules.util.vtkConstants import VTK_STRING
 
 a = T.args()
 T.load(a, globals())
-heard = []
-
-
-@calldata_type(VTK_STRING)
-def on_error(obj, event, message):
-    heard.append(message)
-    print("error event:", " ".join(message.strip().splitlines()[1:])[:400])
+errors = T.ErrorLog()
+said = errors.said
 
 
 def flume(**kw):
-    """An SPH Flume source whose vtkErrorMacro messages land in heard."""
-    proxy = SPHFlume()
-    proxy.GetClientSideObject().AddObserver("ErrorEvent", on_error)
+    """An SPH Flume source whose vtkErrorMacro messages said() returns."""
+    proxy = errors.listen(SPHFlume())
     for key, value in kw.items():
         setattr(proxy, key, value)
     return proxy
-
-
-def said():
-    text = "\n".join(heard)
-    del heard[:]
-    return text
 
 
 src = flume(SceneFile="/no/such/scene.json")
