@@ -24,8 +24,8 @@ namespace {
 
 enum Exit { kOk = 0, kUsage = 2, kBackend = 3, kUnstable = 4, kOutput = 5, kInterrupted = 6 };
 
-// SIGINT/SIGTERM (Ctrl-C, a batch system's time limit) end the run at the next progress
-// report, about a second later, with everything computed so far written out.
+// SIGINT/SIGTERM (Ctrl-C, a batch system's time limit) end the run after the step in
+// progress, with everything computed so far and a checkpoint written out.
 std::atomic<bool> gStopRequested{false};
 extern "C" void requestStop(int) { gStopRequested = true; }
 struct Interrupted : std::runtime_error {
@@ -212,7 +212,6 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   auto report = [&](const sph::Progress& p) {
-    if (gStopRequested) throw Interrupted("interrupted by a signal at t = " + std::to_string(p.simTime) + " s");
     const double eta = p.simTime > 0 ? p.wallSeconds * (p.endTime - p.simTime) / p.simTime : 0.0;
     std::fprintf(stderr, "%st = %.4f / %.4f s, %ld steps, %.1f s elapsed, ETA %.0f s%s", tty ? "\r" : "", p.simTime, p.endTime,
                  p.steps, p.wallSeconds, eta, tty ? "   " : "\n");
@@ -220,7 +219,11 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   std::string status = "done", error;
   int code = kOk;
   try {
-    auto afterStep = [&] { checkpoints.afterStep(*sim, frames.get()); };
+    auto afterStep = [&] {
+      // Checked every step, so that the signal ends short calls of advanceTo (frames) too.
+      if (gStopRequested) throw Interrupted("interrupted by a signal at t = " + std::to_string(sim->time()) + " s");
+      checkpoints.afterStep(*sim, frames.get());
+    };
     if (writeFrames) {
       // Frame k at k output intervals, the last at the end time (k intervals within rounding of
       // it count as it: 3 * 0.3 < 0.9), from the first frame not yet written.

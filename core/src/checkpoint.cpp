@@ -194,11 +194,13 @@ Checkpoint readCheckpoint(const std::string& path) {
   if (version != kCheckpointFormatVersion)
     throw CheckpointError("checkpoint " + path + " has format version " + std::to_string(version) + "; this sph-flume (" + codeVersion() +
                           ") reads version " + std::to_string(kCheckpointFormatVersion) + ": resume it with the build that wrote it");
-  const uint64_t expected = kHeaderBytes + bytes + sizeof hash;
-  if (file.size() < expected)
-    throw CheckpointError("checkpoint " + path + " is truncated: " + std::to_string(file.size()) + " bytes of " + std::to_string(expected));
-  if (file.size() > expected)
-    throw CheckpointError("checkpoint " + path + " is corrupt: " + std::to_string(file.size() - expected) + " bytes after its end");
+  // Contents and checksum after the header; no sum of the header's length, which may be damaged.
+  const uint64_t held = file.size() - kHeaderBytes, needed = sizeof hash;
+  if (held < needed || bytes > held - needed)
+    throw CheckpointError("checkpoint " + path + " is truncated: its header announces " + std::to_string(bytes) + " bytes of contents, " +
+                          std::to_string(held < needed ? 0 : held - needed) + " are there");
+  if (bytes < held - needed)
+    throw CheckpointError("checkpoint " + path + " is corrupt: " + std::to_string(held - needed - bytes) + " bytes after its end");
   const std::string body = file.substr(kHeaderBytes, bytes);
   std::memcpy(&hash, file.data() + kHeaderBytes + bytes, sizeof hash);
   if (fnv1a(body) != hash) throw CheckpointError("checkpoint " + path + " is corrupt: its checksum does not match its contents");

@@ -62,6 +62,9 @@ expect "is truncated" "$tmp/bad"
 cp "$checkpoint" "$tmp/bad/checkpoint"
 printf 'X' | dd of="$tmp/bad/checkpoint" bs=1 seek=40000 conv=notrunc status=none
 expect "checksum does not match" "$tmp/bad"
+cp "$checkpoint" "$tmp/bad/checkpoint"
+printf '\xff\xff\xff\xff\xff\xff\xff\xff' | dd of="$tmp/bad/checkpoint" bs=1 seek=12 conv=notrunc status=none  # its length
+expect "is truncated" "$tmp/bad"
 cp "$tmp/full/gauges.csv" "$tmp/bad/checkpoint"
 expect "is not an sph-flume checkpoint" "$tmp/bad"
 cp "$checkpoint" "$tmp/bad/checkpoint"
