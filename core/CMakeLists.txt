@@ -16,6 +16,7 @@ add_library(sphflume_core STATIC
   src/simulation.cpp
   src/simulation_state.cpp
   src/checkpoint.cpp
+  src/resume.cpp
   src/martin_moyce.cpp)
 target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The code version a checkpoint records: the git revision at build time, not at configure time.

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "sphflume/checkpoint.hpp"
+#include "sphflume/resume.hpp"
 
 Checkpointer::Checkpointer(std::string dir, double every, double startTime) : dir_(std::move(dir)), every_(every) {
   scheduleAfter(startTime);

@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "checkpointer.hpp"
-#include "sphflume/checkpoint.hpp"
+#include "sphflume/resume.hpp"
 #include "sphflume/frame_writer.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"

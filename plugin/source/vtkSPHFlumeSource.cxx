@@ -17,7 +17,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 
-#include "sphflume/checkpoint.hpp"
+#include "sphflume/resume.hpp"
 #include "sphflume/physics.hpp"
 #include "sphflume/scene.hpp"
 #include "sphflume/simulation.hpp"

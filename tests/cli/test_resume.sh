@@ -23,7 +23,7 @@ same() {  # same DIR_A DIR_B WHAT: gauges.csv, particles.pvd and every frame equ
 # SIGTERM once the run reports progress (a second in), then resume.
 "$sphflume" "${scene[@]}" --out "$tmp/stopped" >"$tmp/sig" 2>&1 &
 pid=$!
-for _ in $(seq 120); do grep -q "elapsed" "$tmp/sig" && break; sleep 0.25; done
+for _ in $(seq 120); do grep -qs "elapsed" "$tmp/sig" && break; sleep 0.25; done
 kill -TERM $pid; wait $pid; code=$?
 if [ "$code" = 6 ] && [ -f "$tmp/stopped/checkpoint" ] && grep -q "go on with: sphflume resume" "$tmp/sig"; then
   echo "ok: SIGTERM gave exit 6 and a checkpoint at $(grep -o 'checkpoint [^ ]* at t = [0-9.]*' "$tmp/sig" | sed 's/.* at //')"

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "sphflume/checkpoint.hpp"
+#include "sphflume/resume.hpp"
 #include "sphflume/cuda_backend.hpp"
 
 namespace {

@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "sphflume/checkpoint.hpp"
+#include "sphflume/resume.hpp"
 
 namespace {
 

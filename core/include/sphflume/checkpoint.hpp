@@ -4,14 +4,11 @@
 //   "SPHFCKPT", u32 format version, u64 payload bytes, payload, u64 FNV-1a hash of the payload
 // (little-endian). Written to a temporary file renamed into place, so a crash mid-write
 // leaves the previous checkpoint.
-#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "run_state.hpp"
-#include "scene.hpp"
-#include "simulation.hpp"
 
 namespace sph {
 
@@ -34,23 +31,6 @@ void writeCheckpoint(const Checkpoint& checkpoint, const std::string& path);
 // Throws CheckpointError naming the file and the problem: missing, not a checkpoint, another
 // format version, truncated, corrupt.
 Checkpoint readCheckpoint(const std::string& path);
-
-// A checkpoint of the simulation now (its scene, backend, code version and state); the
-// command line's run options are the caller's to fill in.
-Checkpoint checkpointOf(Simulation& sim);
-
-// The checkpoint's scene with overrides (e.g. a later run.end_time), and a warning when
-// another build wrote it (a resumed run is then not bit for bit the uninterrupted one).
-Scene checkpointScene(const Checkpoint& checkpoint, const std::vector<Override>& overrides = {});
-
-// Throws CheckpointError naming the first field in which scene differs from the checkpoint's,
-// beyond run.end_time and run.output_interval (a resumed run may go further or show more frames).
-void requireSameScene(const Checkpoint& checkpoint, const Scene& scene);
-
-// A simulation continuing from the checkpoint, with scene (checkpointScene's, or one that
-// passes requireSameScene) on the chosen backend. Throws CheckpointError when the scene
-// differs, ends before the checkpoint, or the checkpoint's particles are not the scene's.
-std::unique_ptr<Simulation> resumeSimulation(const Checkpoint& checkpoint, const Scene& scene, const BackendChoice& choice);
 
 // This build's version, e.g. "0.1 (46a2187)", the git revision at build time.
 std::string codeVersion();
