@@ -56,6 +56,18 @@ class CpuBackend final : public Backend<D> {
     }
   }
 
+  // The cell sort starts from this order every step: it is the state.
+  void downloadOrdered(OrderedParticles<D>& out) override {
+    out.set.pos = pos_, out.set.vel = vel_, out.set.rho = rho_, out.set.type = type_, out.set.part = part_;
+    out.ids = id_;
+    out.sortCells.clear();
+  }
+
+  void uploadOrdered(const OrderedParticles<D>& in) override {
+    upload(in.set);
+    id_ = in.ids;
+  }
+
   StepMaxima beginStep() override {
     StepMaxima m;
     binAndSort(m);

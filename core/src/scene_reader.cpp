@@ -590,7 +590,9 @@ Scene readSceneText(const std::string& text, const std::vector<Override>& overri
                      std::to_string(column) + ": a number beyond the range of a double");
   }
   for (const Override& o : overrides) applyOverride(root, o);
-  return buildScene(root, source);
+  Scene sc = buildScene(root, source);
+  sc.resolvedText = root.dump();
+  return sc;
 }
 
 Scene readScene(const std::string& path, const std::vector<Override>& overrides) {

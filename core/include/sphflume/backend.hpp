@@ -2,6 +2,7 @@
 // The seam between the integrator and the hardware: a backend owns the particle state
 // (on the CPU or on a GPU) and performs the two force evaluations of each time step.
 #include <memory>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,6 +37,18 @@ struct PartMotion {
   Vec<D> vel;
 };
 
+// A backend's particles in its own storage order, for checkpoints: uploaded back, the next
+// step runs as if the run had never stopped (the CPU backend's stable cell sort, and the CUDA
+// backend's sums, run in the order the last step left).
+template <int D>
+struct OrderedParticles {
+  ParticleSet<D> set;         // in storage order
+  std::vector<unsigned> ids;  // ids[k]: generation index of set's k-th particle
+  // Each particle's cell at the last cell sort, for a backend that keeps one order over
+  // several steps (CUDA); empty when the next step sorts anyway.
+  std::vector<unsigned> sortCells;
+};
+
 // Why a run cannot continue.
 enum class Fault { None, NotFinite, LeftDomain, DensityOutOfRange };
 
@@ -66,6 +79,24 @@ class Backend {
   virtual void upload(const ParticleSet<D>& particles) = 0;
   // Positions, velocities and densities in the order they were uploaded.
   virtual void download(ParticleSet<D>& particles) = 0;
+
+  // The state in the backend's storage order, and its inverse: a checkpoint round trip that
+  // keeps what the next step's sums depend on. out.set comes sized and named like the upload.
+  // The default goes through download/upload (generation order).
+  virtual void downloadOrdered(OrderedParticles<D>& out) {
+    download(out.set);
+    out.ids.resize(out.set.size());
+    std::iota(out.ids.begin(), out.ids.end(), 0u);
+    out.sortCells.clear();
+  }
+  virtual void uploadOrdered(const OrderedParticles<D>& in) {
+    ParticleSet<D> ps = in.set;
+    for (size_t k = 0; k < in.ids.size(); ++k) {
+      const unsigned i = in.ids[k];
+      ps.pos[i] = in.set.pos[k], ps.vel[i] = in.set.vel[k], ps.rho[i] = in.set.rho[k], ps.type[i] = in.set.type[k], ps.part[i] = in.set.part[k];
+    }
+    upload(ps);
+  }
 
   // Bins the particles into cells and evaluates the rates at the current state.
   virtual StepMaxima beginStep() = 0;
