@@ -41,7 +41,10 @@ size_t editDistance(const std::string& a, const std::string& b) {
 
 std::string typeName(const json& j) {
   if (j.is_number()) return "a number";
-  if (j.is_string()) return "a string";
+  if (j.is_string()) {  // quoted: --set dp=NaN or dp=1e999 arrive as the strings "NaN", "1e999"
+    const std::string s = j.get<std::string>();
+    return "the string \"" + (s.size() > 40 ? s.substr(0, 37) + "..." : s) + "\"";
+  }
   if (j.is_boolean()) return "true/false";
   if (j.is_array()) return "a list";
   if (j.is_object()) return "an object";

@@ -39,7 +39,7 @@ void expectMessage(const std::vector<std::string>& sets, const std::string& frag
 
 TEST(SceneErrors, GoodSceneIsAccepted) { EXPECT_EQ(messageFor({}), "(no error)"); }
 
-TEST(SceneErrors, WrongType) { expectMessage({"dp=\"fine\""}, "scene field 'dp' must be a number, got a string"); }
+TEST(SceneErrors, WrongType) { expectMessage({"dp=\"fine\""}, "scene field 'dp' must be a number, got the string \"fine\""); }
 TEST(SceneErrors, NegativeDp) { expectMessage({"dp=-0.01"}, "scene field 'dp' must be positive, got -0.01"); }
 TEST(SceneErrors, DpTooCoarseForDomain) { expectMessage({"dp=0.5"}, "'dp' = 0.5 is too coarse"); }
 TEST(SceneErrors, TypoInKeySuggestsTheKnownName) {
