@@ -34,8 +34,8 @@ extern "C" void requestStop(int) { gStopRequested = true; }
 const char* kUsageText =
     "usage:\n"
     "  sphflume run SCENE.json [--set key=value]... [--backend cpu|cuda|auto] [--threads N] [--out DIR] [--frames]\n"
-    "               [--checkpoint-every SECONDS]\n"
-    "  sphflume resume DIR [--end-time T] [--backend cpu|cuda|auto] [--threads N] [--checkpoint-every SECONDS]\n"
+    "               [--checkpoint-every SECONDS] [--profile]\n"
+    "  sphflume resume DIR [--end-time T] [--backend cpu|cuda|auto] [--threads N] [--checkpoint-every SECONDS] [--profile]\n"
     "           continues the run in DIR from DIR/checkpoint (written every SECONDS of simulated time,\n"
     "           on SIGINT/SIGTERM and at the end of a run that checkpoints)\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
@@ -54,6 +54,7 @@ struct Args {
   std::vector<sph::Override> overrides;
   sph::BackendChoice backend;
   bool frames = false;          // run: write particle frames every output interval
+  bool profile = false;         // run, resume: time each phase of the steps (summary.json "profile")
   bool backendGiven = false;    // resume: otherwise the checkpoint's backend
   double checkpointEvery = -1;  // run, resume: simulated seconds between checkpoints (< 0: not given)
   double endTime = 0.0;         // resume: a new end time (0: the scene's)
@@ -73,6 +74,10 @@ Args parseArgs(int argc, char** argv) {
     const std::string flag = argv[i];
     if (flag == "--frames" && a.command == "run") {
       a.frames = true;
+      continue;
+    }
+    if (flag == "--profile" && runs) {
+      a.profile = true;
       continue;
     }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
@@ -156,6 +161,23 @@ nlohmann::json outcomeJson(const sph::Scene& sc, const Outcome& o) {
   return s;
 }
 
+// Milliseconds per step of each phase, as summary.json's "profile" and the last line on stderr.
+nlohmann::json profileJson(const sph::RunProfile& p) {
+  const sph::PhaseTimes& t = p.phases;
+  const double per = t.steps > 0 ? 1.0 / double(t.steps) : 0.0;
+  nlohmann::json j;
+  j["steps"] = t.steps;
+  j["sorts_per_step"] = double(t.sorts) * per;
+  j["sort_ms"] = t.sortMs * per;
+  j["eval1_ms"] = t.eval1Ms * per;
+  j["predict_ms"] = t.predictMs * per;
+  j["eval2_ms"] = t.eval2Ms * per;
+  j["host_gap_ms"] = (t.stepWallMs - t.sortMs - t.eval1Ms - t.predictMs - t.eval2Ms) * per;
+  j["damping_ms"] = p.dampingSeconds * 1e3 * per;
+  j["sampling_ms"] = p.samplingSeconds * 1e3 * per;
+  return j;
+}
+
 void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const Outcome& o) {
   const double particleSteps = double(sim.particleCount()) * double(sim.steps());
   nlohmann::json s = outcomeJson(sim.scene(), o);
@@ -184,6 +206,8 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
     s["volume_final"] = nullptr;
   }
   s["warnings"] = sim.scene().warnings;
+  sph::RunProfile prof;
+  if (sim.profile(prof)) s["profile"] = profileJson(prof);
   try {
     sph::writeSampleTable(sim.samples(), (dir / "gauges.csv").string());
   } catch (const sph::OutputError&) {
@@ -223,6 +247,7 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   }
   std::cerr << "sphflume: " << sim->particleCount() << " particles (" << sim->fluidCount() << " fluid), "
             << sim->backendReason() << ", device " << sim->backend().device() << "\n";
+  if (a.profile) sim->setProfiling(true);
   if (from)
     std::cerr << "sphflume: resuming at t = " << sim->time() << " s, step " << sim->steps() << " (last time step " << sim->lastTimeStep()
               << " s), to " << sc.run.endTime << " s\n";
@@ -285,6 +310,15 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   std::cerr << "sphflume: " << sim->steps() << " steps to t = " << sim->time() << " s in " << sim->wallSeconds() << " s ("
             << std::setprecision(3) << pps << " particle-steps/s; gauges and probes " << sim->sampleSeconds()
             << " s of it); results in " << dir.string() << "\n";
+  sph::RunProfile prof;
+  if (sim->profile(prof)) {
+    const nlohmann::json j = profileJson(prof);
+    auto ms = [&](const char* key) { return j[key].get<double>(); };
+    std::cerr << std::setprecision(3) << "sphflume: profile, ms per step over " << prof.phases.steps << " steps: sort " << ms("sort_ms") << " ("
+              << ms("sorts_per_step") << " sorts per step), evaluation 1 " << ms("eval1_ms") << ", predictor " << ms("predict_ms")
+              << ", evaluation 2 + corrector " << ms("eval2_ms") << ", host gap " << ms("host_gap_ms") << ", damping " << ms("damping_ms")
+              << ", sampling " << ms("sampling_ms") << "\n";
+  }
   return outcome.code;
 }
 

@@ -51,8 +51,6 @@ class CudaBackend final : public Backend<2> {
     std::memset(hostMax_, 0, sizeof(DeviceMaxima));
     for (cudaEvent_t& e : ev_) SPH_CUDA_CHECK(cudaEventCreate(&e));
     SPH_CUDA_CHECK(cudaEventCreateWithFlags(&done_, cudaEventDisableTiming));
-    const char* env = std::getenv("SPHFLUME_CUDA_PHASES");
-    timing_ = env && std::string(env) == "1";
     // The backend's own grid (device_grid.hpp): cells larger than the configuration's by a
     // margin, so that one sort serves several steps; the corrector flags any particle that
     // strays too far from the cell it was binned into, and the next beginStep() sorts again.
@@ -364,16 +362,16 @@ class CudaBackend final : public Backend<2> {
     return double(lastEval_ == 1 ? hostMax_->count1 : hostMax_->count2);
   }
 
-  bool phaseTimes(CudaPhaseTimes& out) const {
+  bool phaseTimes(PhaseTimes& out) const override {
     out = phases_;
     out.sorts = sorts_ - sortsAtReset_;
     return timing_;
   }
   size_t deviceBytes() const { return deviceBytes_; }
 
-  void setPhaseTiming(bool on) {
+  void setPhaseTiming(bool on) override {
     timing_ = on;
-    phases_ = CudaPhaseTimes{};
+    phases_ = PhaseTimes{};
     sortsAtReset_ = sorts_;
   }
 
@@ -491,7 +489,7 @@ class CudaBackend final : public Backend<2> {
                                                                      ghost_, vrp);
         SPH_CUDA_CHECK_LAUNCH("ghostDensityKernel");
       }
-      launch<typename decltype(kernel)::type, decltype(diffusion)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
+      launch<K, decltype(diffusion)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
     });
   }
   template <class K, DensityDiffusion M, ViscosityModel V, bool Second>
@@ -504,7 +502,6 @@ class CudaBackend final : public Backend<2> {
     a.grid = grid_;
     a.phys = p;
     a.cellStart = cellStart_;
-    a.wallsIntegrate = cfg_.boundary == BoundaryModel::Dynamic;
     a.pos = pos;
     a.vrp = vrp;
     if (M == DensityDiffusion::Renormalized) {
@@ -566,7 +563,7 @@ class CudaBackend final : public Backend<2> {
   cudaEvent_t ev_[6] = {};
   cudaEvent_t done_ = nullptr;
   bool timing_ = false;
-  CudaPhaseTimes phases_;
+  PhaseTimes phases_;
   std::chrono::steady_clock::time_point stepStart_;
 };
 
@@ -627,17 +624,6 @@ std::unique_ptr<Backend<2>> makeCudaBackend(const BackendConfig<2>& config) {
   std::string why;
   if (!cudaUsable(why)) throw std::runtime_error("CUDA backend unavailable: " + why + "; use --backend cpu");
   return std::make_unique<cuda::CudaBackend>(config);
-}
-
-bool cudaPhaseTimes(const Backend<2>& backend, CudaPhaseTimes& out) {
-  const auto* b = dynamic_cast<const cuda::CudaBackend*>(&backend);
-  return b && b->phaseTimes(out);
-}
-
-bool cudaSetPhaseTiming(Backend<2>& backend, bool on) {
-  auto* b = dynamic_cast<cuda::CudaBackend*>(&backend);
-  if (b) b->setPhaseTiming(on);
-  return b != nullptr;
 }
 
 size_t cudaDeviceBytes(const Backend<2>& backend) {

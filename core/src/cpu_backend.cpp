@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <new>
 #include <numeric>
@@ -70,13 +71,21 @@ class CpuBackend final : public Backend<D> {
 
   StepMaxima beginStep() override {
     StepMaxima m;
+    stepStart_ = Clock::now();
     binAndSort(m);
     if (m.fault != Fault::None) return m;
+    const Clock::time_point sorted = Clock::now();
     evaluate<Pass::RecordNeighbours>(pos_, vel_, rho_, m);
+    if (timing_) {
+      phases_.sortMs += milliseconds(stepStart_, sorted);
+      phases_.eval1Ms += milliseconds(sorted, Clock::now());
+      ++phases_.sorts;  // the CPU sorts every step
+    }
     return m;
   }
 
   void finishStep(float dt, const std::vector<PartMotion<D>>& toHalf, const std::vector<PartMotion<D>>& toEnd) override {
+    const Clock::time_point start = Clock::now();
     const long n = long(pos_.size());
     const float rho0 = cfg_.physics.rho0;
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -88,6 +97,7 @@ class CpuBackend final : public Backend<D> {
         predictBoundary(dt, pos_[i], rho_[i], drho_[i], m.delta, m.vel, rho0, posStar_[i], velStar_[i], rhoStar_[i]);
       }
     }
+    const Clock::time_point predicted = Clock::now();
     StepMaxima unused;
     evaluate<Pass::ReuseNeighbours>(posStar_, velStar_, rhoStar_, unused);
 #pragma omp parallel for schedule(static) num_threads(threads_)
@@ -100,6 +110,13 @@ class CpuBackend final : public Backend<D> {
       }
     }
     if (cfg_.shifting) dispatchKernel<D>(cfg_.kernel, [&](auto kernel) { shiftParticles<typename decltype(kernel)::type>(dt); });
+    if (timing_) {
+      const Clock::time_point end = Clock::now();
+      phases_.predictMs += milliseconds(start, predicted);
+      phases_.eval2Ms += milliseconds(predicted, end);
+      phases_.stepWallMs += milliseconds(stepStart_, end);
+      ++phases_.steps;
+    }
   }
 
   void damp(float xStart, float xEnd, float strength, float dt) override {
@@ -114,6 +131,15 @@ class CpuBackend final : public Backend<D> {
 
   double lastInteractions() const override {
     return std::accumulate(interactions_.begin(), interactions_.end(), 0.0);
+  }
+
+  void setPhaseTiming(bool on) override {
+    timing_ = on;
+    phases_ = PhaseTimes{};
+  }
+  bool phaseTimes(PhaseTimes& out) const override {
+    out = phases_;
+    return timing_;
   }
 
  private:
@@ -167,7 +193,8 @@ class CpuBackend final : public Backend<D> {
   }
 
   // mDBC (mdbc.hpp): each boundary particle's density from the water around its ghost node,
-  // before the rates are gathered. The boundary particles then gather nothing themselves.
+  // before the rates are gathered; where the ghost node is dry the particle keeps the density
+  // its continuity rate integrates, as on the dynamic boundary.
   template <class K>
   void ghostDensities(const std::vector<Vec<D>>& r, std::vector<float>& rho) {
     const PhysicsParams<D> p = cfg_.physics;
@@ -187,7 +214,7 @@ class CpuBackend final : public Backend<D> {
         const float d = std::sqrt(r2);
         addGhostPair(p, rgj, kernel.W(d), kernel.F(d), rho[j], sums);
       });
-      rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
+      if (ghostIsWet(sums)) rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
     }
   }
 
@@ -260,7 +287,6 @@ class CpuBackend final : public Backend<D> {
     const float listRadius = float(skinRadius(p.h));
     const float listRadius2 = listRadius * listRadius;
     const long n = long(r.size());
-    const bool wallsIntegrate = cfg_.boundary == BoundaryModel::Dynamic;  // mDBC walls take ghost densities instead
     long densityFault = n;
     // An exception must not leave an OpenMP region (it would terminate the program): a neighbour
     // list that cannot grow stops the pass, and bad_alloc is thrown after the region.
@@ -296,7 +322,6 @@ class CpuBackend final : public Backend<D> {
         Rates<D> out = zeroRates<D>();
         unsigned count = 0;
         const bool fluidI = type_[i] == kParticleFluid;
-        const bool gathers = fluidI || wallsIntegrate;
         auto pair = [&](unsigned j, const Vec<D>& rij, float r2) {
           if (r2 >= support2) return;
           const bool fluidJ = type_[j] == kParticleFluid;
@@ -310,7 +335,7 @@ class CpuBackend final : public Backend<D> {
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
           listStart_[size_t(i)] = unsigned(myList.size());
-          if (gathers) forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
+          forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
             const Vec<D> rij = ri - r[j];
             const float r2 = dot(rij, rij);
             if (r2 >= listRadius2 || long(j) == i) return;
@@ -358,8 +383,14 @@ class CpuBackend final : public Backend<D> {
     }
   }
 
+  using Clock = std::chrono::steady_clock;
+  static double milliseconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double, std::milli>(b - a).count(); }
+
   BackendConfig<D> cfg_;
   int threads_;
+  bool timing_ = false;
+  PhaseTimes phases_;
+  Clock::time_point stepStart_;
   std::vector<Vec<D>> pos_, vel_, posStar_, velStar_, acc_;
   std::vector<Vec<D>> gradRho_;  // renormalised density gradients (DensityDiffusion::Renormalized only)
   std::vector<Vec<D>> ghost_;    // to each boundary particle's ghost node (BoundaryModel::Modified only)

@@ -1,6 +1,7 @@
 #include "sphflume/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -168,7 +169,11 @@ void Simulation::step(double target) {
     throw RunError(s.str());
   }
   backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));
-  for (const DampingZone& z : scene_.damping) backend_->damp(float(z.xStart), float(z.xEnd), float(z.strength), float(dt));
+  if (!scene_.damping.empty()) {
+    const auto start = std::chrono::steady_clock::now();
+    for (const DampingZone& z : scene_.damping) backend_->damp(float(z.xStart), float(z.xEnd), float(z.strength), float(dt));
+    if (profiling_) dampWall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
   time_ += dt;
   lastDt_ = dt;
   ++steps_;
@@ -196,6 +201,20 @@ void Simulation::advanceTo(double target, const std::function<void(const Progres
     throw;
   }
   addWall();
+}
+
+void Simulation::setProfiling(bool on) {
+  backend_->setPhaseTiming(on);
+  profiling_ = on;
+  dampWall_ = 0.0;
+  sampleWallAtProfileStart_ = sampleWall_;
+}
+
+bool Simulation::profile(RunProfile& out) const {
+  if (!profiling_ || !backend_->phaseTimes(out.phases)) return false;
+  out.dampingSeconds = dampWall_;
+  out.samplingSeconds = sampleWall_ - sampleWallAtProfileStart_;
+  return true;
 }
 
 void Simulation::advanceSteps(long n) {

@@ -85,11 +85,11 @@ int main(int argc, char** argv) {
       const double pairs = sim.interactionsPerStep();
       // Phase split: the same run continued with event timing on (adds a sync per step).
       auto& backend = const_cast<sph::Backend<2>&>(sim.backend());
-      sph::cudaSetPhaseTiming(backend, true);
+      backend.setPhaseTiming(true);
       advanceSteps(sim, std::max(20L, want / 3), dtGuess);
-      sph::CudaPhaseTimes ph;
-      sph::cudaPhaseTimes(backend, ph);
-      sph::cudaSetPhaseTiming(backend, false);
+      sph::PhaseTimes ph;
+      backend.phaseTimes(ph);
+      backend.setPhaseTiming(false);
       const double per = 1000.0 / double(ph.steps);  // ms -> us per step
       const double gpuSum = ph.sortMs + ph.eval1Ms + ph.predictMs + ph.eval2Ms;
       char label[64];

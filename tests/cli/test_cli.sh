@@ -75,4 +75,13 @@ injected device_memory 7 "out of memory" "out of device memory for 1000 particle
 injected host_memory 7 "out of memory" "out of memory on the CPU: the scene's about 2.23e+03 particles need about"
 injected logic 9 "internal error" "internal error (a bug in sphflume"
 injected output 5 "output failed" "injected: cannot write frame"
+# --profile: the phase split per step in summary.json and on stderr; the evaluations take time.
+expect 0 "sphflume: profile, ms per step over" -- "$sphflume" run "$scenes/dam_break.json" --threads 1 --set run.end_time=0.01 --profile --out "$tmp/prof"
+/usr/bin/python3 - "$tmp/prof/summary.json" <<'PY' || fail=1
+import json, sys
+p = json.load(open(sys.argv[1]))["profile"]
+ok = p["steps"] > 0 and p["eval1_ms"] > 0 and p["eval2_ms"] > 0 and p["sorts_per_step"] == 1.0
+print("profile:", p) if ok else print("FAIL: profile", p)
+sys.exit(0 if ok else 1)
+PY
 exit $fail

@@ -71,11 +71,14 @@ TEST(ModifiedBoundary, CutSupportStaysFirstOrder) {
   EXPECT_NEAR(ghostBoundaryDensity(p, s, toGhost), 1002.f + 45.f * 0.5f * kDp, 2e-3f);
 }
 
-// A ghost in air leaves the wall unloaded; a wall never goes below rho0.
+// A ghost node in air is dry (the wall then integrates its own continuity), one in water wet;
+// a wall never goes below rho0.
 TEST(ModifiedBoundary, DryGhostAndTension) {
   const PhysicsParams<2> p = params(1.5f);
   const Vec<2> toGhost{{0.f, kDp}};
-  EXPECT_EQ(ghostBoundaryDensity(p, GhostSums{}, toGhost), p.rho0);
+  EXPECT_FALSE(ghostIsWet(GhostSums{}));
+  EXPECT_FALSE(ghostIsWet(latticeSums(p, Vec<2>{{0.5f * kDp, 3.5f * kDp}}, 1000.f, 0.f, 0.f, 0.5f * kDp)));  // 3 dp above the water
+  EXPECT_TRUE(ghostIsWet(latticeSums(p, Vec<2>{{0.5f * kDp, 0.5f * kDp}}, 1000.f, 0.f, 0.f)));
   const Vec<2> wall{{0.5f * kDp, -0.5f * kDp}};
   const GhostSums s = latticeSums(p, wall + toGhost, 990.f, 0.f, 0.f);
   EXPECT_EQ(ghostBoundaryDensity(p, s, toGhost), p.rho0);

@@ -69,6 +69,19 @@ struct SamplePoints {
   std::vector<double> probeX, probeZ;  // pressure at these points
 };
 
+// Time per phase of the steps since phase timing was switched on (milliseconds; on a GPU from
+// CUDA events, so without launch gaps). stepWallMs is the host's wall clock of the backend's
+// step calls: minus the phases, what launching and waiting cost ("host gap").
+struct PhaseTimes {
+  double sortMs = 0;      // binning and sorting into cell order (GPU: the fault checks alone on steps that keep the order)
+  double eval1Ms = 0;     // first force evaluation (with the dt maxima on a GPU)
+  double predictMs = 0;   // predictor
+  double eval2Ms = 0;     // second force evaluation and corrector (and shifting where on)
+  double stepWallMs = 0;
+  long steps = 0;
+  long sorts = 0;         // steps that sorted
+};
+
 template <int D>
 class Backend {
  public:
@@ -121,6 +134,12 @@ class Backend {
 
   // Neighbour pairs (i, j != i, r_ij < 2h) the last evaluation visited, for the speed report.
   virtual double lastInteractions() const = 0;
+
+  // Phase timing (off by default; switching it clears the sums). On a GPU it waits for each
+  // step's end, which costs a few microseconds per step.
+  virtual void setPhaseTiming(bool on) = 0;
+  // False when timing is off.
+  virtual bool phaseTimes(PhaseTimes& out) const = 0;
 };
 
 template <int D>

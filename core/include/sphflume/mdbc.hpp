@@ -1,7 +1,7 @@
 #pragma once
 // Modified dynamic boundary conditions (mDBC, English et al. 2021): a boundary particle takes
 // its density from the water at its ghost node, its mirror image across the wall's wetted
-// surface, instead of integrating the continuity equation. The dynamic boundary's particles
+// surface, instead of integrating the continuity equation (where that node is wet). The dynamic boundary's particles
 // only feel the water within their own support, so their density lags and rings; mirroring
 // gives the wall the pressure the water has next to it, extrapolated along the density
 // gradient, and a smoother, better-balanced wall force.
@@ -10,9 +10,6 @@
 #include "vec.hpp"
 
 namespace sph {
-
-// Dynamic: the seed's boundary (continuity integrated on the wall particles). Modified: mDBC.
-enum class BoundaryModel { Dynamic, Modified };
 
 // The first-order corrected interpolation of density at the ghost node g (Liu & Liu 2006):
 // rho_j = rho_g + (r_j - r_g) . grad rho, tested with W and h grad W over the fluid within 2h,
@@ -35,9 +32,14 @@ SPH_HD void addGhostPair(const PhysicsParams<2>& p, const Vec<2>& rgj, float W, 
   }
 }
 
-// Below this kernel sum the ghost node is in air (fewer than a tenth of a support of water):
-// the wall there is dry and unloaded.
+// Below this kernel sum the ghost node is in air (fewer than a tenth of a support of water) or
+// inside another solid (the bed under a piston's foot): the wall particle then integrates its
+// continuity rate as on the dynamic boundary, so that it still resists water squeezed towards
+// it (mDBC alone let the water under a retreating piston's foot through the gap between the
+// piston and the bed: flume_short, t = 6.55 s).
 constexpr float kMinGhostShepard = 0.1f;
+
+SPH_HD bool ghostIsWet(const GhostSums& s) { return s.a[0][0] > kMinGhostShepard; }
 // Below this det(A) the neighbourhood is too one-sided for the gradient (a thin film, spray):
 // the Shepard mean with the hydrostatic gradient takes over.
 constexpr float kMinGhostDeterminant = 0.01f;
@@ -47,10 +49,9 @@ SPH_HD float determinant3(const float a[3][3]) {
          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
-// The boundary particle's density from its ghost node's sums; toGhost = r_g - r_b. Never below
-// rho0, as on the dynamic boundary (a wall must not suck water into itself).
+// The boundary particle's density from its wet ghost node's sums; toGhost = r_g - r_b. Never
+// below rho0, as on the dynamic boundary (a wall must not suck water into itself).
 SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s, const Vec<2>& toGhost) {
-  if (!(s.a[0][0] > kMinGhostShepard)) return p.rho0;
   const float det = determinant3(s.a);
   float rho;
   if (det > kMinGhostDeterminant) {

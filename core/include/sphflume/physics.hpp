@@ -18,6 +18,10 @@ constexpr int kParticleMoving = 2;
 // layer is millimetres thick, far below any dp a flume can afford.
 enum class ViscosityModel { Artificial, Laminar };
 
+// Dynamic: the seed's boundary (continuity integrated on the wall particles). Modified: mDBC
+// (mdbc.hpp), wall densities from ghost nodes in the water.
+enum class BoundaryModel { Dynamic, Modified };
+
 // Constants of one run, precomputed so the inner loops only multiply.
 template <int D>
 struct PhysicsParams {

@@ -31,6 +31,14 @@ struct BackendChoice {
   int threads = 0;               // CPU threads; 0 = all
 };
 
+// Where a run's time went (sphflume run --profile): the backend's phases and the simulation's
+// own damping and sampling (wall seconds).
+struct RunProfile {
+  PhaseTimes phases;
+  double dampingSeconds = 0.0;  // timed only while profiling
+  double samplingSeconds = 0.0;
+};
+
 class Simulation {
  public:
   Simulation(const Scene& scene, const BackendChoice& choice);
@@ -47,6 +55,9 @@ class Simulation {
   // Wall seconds spent sampling gauges and probes (included in wallSeconds()).
   double sampleSeconds() const { return sampleWall_; }
   size_t particleCount() const { return particles_.size(); }
+  // Phase timing from now on (clears the sums); profile() is false while it is off.
+  void setProfiling(bool on);
+  bool profile(RunProfile& out) const;
   size_t fluidCount() const { return fluidCount_; }
 
   // Advances to time t (landing on it exactly), sampling gauges on the way; afterStep runs
@@ -94,6 +105,8 @@ class Simulation {
   std::string backendReason_;
   SamplePoints samplePoints_;
   double time_ = 0.0, lastDt_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0, initialVolume_ = 0.0;
+  bool profiling_ = false;
+  double dampWall_ = 0.0, sampleWallAtProfileStart_ = 0.0;
   long steps_ = 0;
   SampleTable samples_;
 };
