@@ -502,6 +502,7 @@ class CudaBackend final : public Backend<2> {
     a.grid = grid_;
     a.phys = p;
     a.cellStart = cellStart_;
+    a.ghost = ghost_;
     a.pos = pos;
     a.vrp = vrp;
     if (M == DensityDiffusion::Renormalized) {

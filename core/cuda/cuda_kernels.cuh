@@ -161,6 +161,7 @@ struct EvalArgs {
   DeviceGrid grid;
   PhysicsParams<2> phys;
   const unsigned* cellStart;
+  const float2* ghost;  // mDBC only (else null): walls with a ghost node gather nothing
   const float2* pos;  // the state evaluated (t^n, or the predicted state)
   const float4* vrp;
   const float2* densityGradient;  // of the state evaluated; DensityDiffusion::Renormalized only
@@ -276,14 +277,16 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       ++row;
     };
     // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range.
-    int cx, cz, xLo, xHi;
-    a.grid.coords(ri[0], ri[1], cx, cz);
-    a.grid.stencilX(cx, xLo, xHi);
-    for (int zz = cz - 1; zz <= cz + 1; ++zz) {
-      if (zz < 0 || zz >= a.grid.nz) continue;
-      visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
+    if (fluidI || !a.ghost || !hasGhost(toVec(a.ghost[i]))) {
+      int cx, cz, xLo, xHi;
+      a.grid.coords(ri[0], ri[1], cx, cz);
+      a.grid.stencilX(cx, xLo, xHi);
+      for (int zz = cz - 1; zz <= cz + 1; ++zz) {
+        if (zz < 0 || zz >= a.grid.nz) continue;
+        visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
+      }
+      flush();
     }
-    flush();
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
     if (!Second) {
       a.acc[i] = toF2(acc);
@@ -368,8 +371,7 @@ __global__ void __launch_bounds__(kBlock) densityGradientKernel(int n, const K k
 
 // 4b./6b. mDBC (scenes with physics.boundary = mdbc only): each boundary particle's density
 // and P/rho^2, written into the state the next evaluation reads, from the fluid around its
-// ghost node (mdbc.hpp), where that node is wet. Types come from meta, so no thread reads an
-// entry another writes.
+// ghost node (mdbc.hpp). Types come from meta, so no thread reads an entry another writes.
 template <class K>
 __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p,
                                                              const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,
@@ -378,6 +380,7 @@ __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n || (meta[i] & kTypeMask) == kParticleFluid) return;
   const Vec<2> toGhost = toVec(ghost[i]);
+  if (!hasGhost(toGhost)) return;  // a dynamic boundary particle: its density integrates its continuity rate
   const Vec<2> g = toVec(pos[i]) + toGhost;
   GhostSums sums;
   forEachStencilCandidate(grid, cellStart, g, [&](unsigned j) {
@@ -388,7 +391,6 @@ __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern
     const float d = sqrtf(r2);
     addGhostPair(p, rgj, kern.W(d), kern.F(d), vrp[j].z, sums);
   });
-  if (!ghostIsWet(sums)) return;  // the density its continuity rate integrates stays
   const float rho = ghostBoundaryDensity(p, sums, toGhost);
   float4 v = vrp[i];
   v.z = signedRho(rho, false);

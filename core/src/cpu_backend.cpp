@@ -193,8 +193,7 @@ class CpuBackend final : public Backend<D> {
   }
 
   // mDBC (mdbc.hpp): each boundary particle's density from the water around its ghost node,
-  // before the rates are gathered; where the ghost node is dry the particle keeps the density
-  // its continuity rate integrates, as on the dynamic boundary.
+  // before the rates are gathered; those without one integrate their continuity rate.
   template <class K>
   void ghostDensities(const std::vector<Vec<D>>& r, std::vector<float>& rho) {
     const PhysicsParams<D> p = cfg_.physics;
@@ -203,7 +202,7 @@ class CpuBackend final : public Backend<D> {
     const long n = long(r.size());
 #pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
     for (long i = 0; i < n; ++i) {
-      if (type_[i] == kParticleFluid) continue;
+      if (type_[i] == kParticleFluid || !hasGhost(ghost_[size_t(i)])) continue;
       const Vec<D> g = r[i] + ghost_[size_t(i)];
       GhostSums sums;
       forEachCandidate(cfg_.grid, cells_.cellStart.data(), g, [&](unsigned j) {
@@ -214,7 +213,7 @@ class CpuBackend final : public Backend<D> {
         const float d = std::sqrt(r2);
         addGhostPair(p, rgj, kernel.W(d), kernel.F(d), rho[j], sums);
       });
-      if (ghostIsWet(sums)) rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
+      rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
     }
   }
 
@@ -322,6 +321,7 @@ class CpuBackend final : public Backend<D> {
         Rates<D> out = zeroRates<D>();
         unsigned count = 0;
         const bool fluidI = type_[i] == kParticleFluid;
+        const bool gathers = fluidI || ghost_.empty() || !hasGhost(ghost_[size_t(i)]);  // mDBC walls with a ghost node gather nothing
         auto pair = [&](unsigned j, const Vec<D>& rij, float r2) {
           if (r2 >= support2) return;
           const bool fluidJ = type_[j] == kParticleFluid;
@@ -335,7 +335,7 @@ class CpuBackend final : public Backend<D> {
         if (P == Pass::RecordNeighbours) {
           listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
           listStart_[size_t(i)] = unsigned(myList.size());
-          forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
+          if (gathers) forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
             const Vec<D> rij = ri - r[j];
             const float r2 = dot(rij, rij);
             if (r2 >= listRadius2 || long(j) == i) return;

@@ -85,6 +85,27 @@ void checkFits(const Scene& sc) {
   throw SceneError(s.str());
 }
 
+// The box each moving solid's bounds sweep over the run (its motion sampled 2000 times).
+struct SweptBox {
+  size_t solid;
+  Point2 lo, hi;
+};
+std::vector<SweptBox> sweptBoxes(const Scene& sc) {
+  std::vector<SweptBox> out;
+  for (size_t s = 0; s < sc.solids.size(); ++s) {
+    const Motion* m = sc.solids[s].motion.get();
+    if (!m) continue;
+    double dx0 = 0.0, dx1 = 0.0, dz0 = 0.0, dz1 = 0.0;
+    for (int k = 0; k <= 2000; ++k) {
+      const double t = sc.run.endTime * k / 2000.0, dx = m->x(t), dz = m->z(t);
+      dx0 = std::min(dx0, dx), dx1 = std::max(dx1, dx), dz0 = std::min(dz0, dz), dz1 = std::max(dz1, dz);
+    }
+    const Point2 lo = sc.solids[s].shape.boundsMin(), hi = sc.solids[s].shape.boundsMax();
+    out.push_back({s, {lo[0] + dx0, lo[1] + dz0}, {hi[0] + dx1, hi[1] + dz1}});
+  }
+  return out;
+}
+
 // mDBC: each boundary particle's ghost node, its mirror image across the nearest point of the
 // solids' surfaces that faces water: of its own solid or of one it touches, so that where a
 // piston stands on the bed, the bed particles under its foot mirror across the corner into the
@@ -100,6 +121,7 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
     return true;
   };
   const double reach = 2.0 * sc.h();  // a surface farther than this is not the particle's wall
+  const std::vector<SweptBox> swept = sweptBoxes(sc);
   ps.ghost.assign(ps.size(), zeroVec<2>());
   std::vector<Point2> candidates;
   for (size_t n = 0; n < ps.size(); ++n) {
@@ -124,7 +146,11 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
         break;
       }
     }
-    ps.ghost[n] = {float(2.0 * (q[0] - p[0])), float(2.0 * (q[1] - p[1]))};
+    const Point2 g{2.0 * q[0] - p[0], 2.0 * q[1] - p[1]};
+    bool covered = false;  // by a moving solid at some time of the run: the particle stays dynamic (mdbc.hpp, hasGhost)
+    for (const SweptBox& b : swept)
+      covered = covered || (b.solid != ps.part[n] - sc.fluids.size() && g[0] > b.lo[0] && g[0] < b.hi[0] && g[1] > b.lo[1] && g[1] < b.hi[1]);
+    ps.ghost[n] = covered ? zeroVec<2>() : Vec<2>{{float(g[0] - p[0]), float(g[1] - p[1])}};
   }
 }
 

@@ -5,7 +5,8 @@
 # BIN_DIR holds sphflume (built on the dev machine, CUDA on) and libgomp.so.1. Each run's
 # summary.json, gauges.csv and log go to $OUT/runs.tar.gz (refreshed after every run, so a
 # call that runs out of time still returns the finished ones); a run longer than
-# FLUME_TIMEOUT seconds (default 300) gets SIGTERM and writes what it computed.
+# FLUME_TIMEOUT seconds (default 300) gets SIGTERM and writes what it computed. FLUME_ARGS are
+# added to every run's command line (e.g. --profile).
 set -uo pipefail
 bin=$(cd "$1" && pwd); shift
 out=${OUT:-$PWD/gpu-out}; mkdir -p "$out/runs"
@@ -29,7 +30,7 @@ for spec in "$@"; do
   mkdir -p "$dir"
   echo "### $label: $scene ${args[*]}"
   start=$(date +%s.%N)
-  timeout -s TERM "${FLUME_TIMEOUT:-300}" "$bin/sphflume" run "$scenes/$scene.json" --backend cuda --out "$dir" "${args[@]}" \
+  timeout -s TERM "${FLUME_TIMEOUT:-300}" "$bin/sphflume" run "$scenes/$scene.json" --backend cuda --out "$dir" "${args[@]}" ${FLUME_ARGS:-} \
     > "$dir/log" 2>&1
   rc=$?
   end=$(date +%s.%N)

@@ -71,12 +71,13 @@ TEST(ModifiedBoundary, CutSupportStaysFirstOrder) {
   EXPECT_NEAR(ghostBoundaryDensity(p, s, toGhost), 1002.f + 45.f * 0.5f * kDp, 2e-3f);
 }
 
-// A ghost node in air is dry (the wall then integrates its own continuity), one in water wet;
-// a wall never goes below rho0.
+// A ghost node in air is dry and leaves the wall unloaded, one in water is wet; a wall never
+// goes below rho0.
 TEST(ModifiedBoundary, DryGhostAndTension) {
   const PhysicsParams<2> p = params(1.5f);
   const Vec<2> toGhost{{0.f, kDp}};
   EXPECT_FALSE(ghostIsWet(GhostSums{}));
+  EXPECT_EQ(ghostBoundaryDensity(p, GhostSums{}, toGhost), p.rho0);
   EXPECT_FALSE(ghostIsWet(latticeSums(p, Vec<2>{{0.5f * kDp, 3.5f * kDp}}, 1000.f, 0.f, 0.f, 0.5f * kDp)));  // 3 dp above the water
   EXPECT_TRUE(ghostIsWet(latticeSums(p, Vec<2>{{0.5f * kDp, 0.5f * kDp}}, 1000.f, 0.f, 0.f)));
   const Vec<2> wall{{0.5f * kDp, -0.5f * kDp}};
@@ -102,9 +103,9 @@ TEST(ModifiedBoundary, TankSurfaces) {
 // Every boundary particle next to the water at t = 0 (a fluid particle among its 8 lattice
 // neighbours) mirrors into the water: its ghost node lies in no solid and within 0.75 dp of a
 // fluid particle (on a fluid particle where the wall lies on the lattice; the piston's face lies
-// off it at dp 0.15). Flat walls, corners, the piston's face, the bed under the piston's foot
-// (which mirrors across the corner, not into the piston) and the plates of a breakwater; the
-// particles above the still water are left out, their ghost nodes are in air.
+// off it at dp 0.15). Flat walls, corners, the piston's face and the plates of a breakwater; the
+// bed that the piston covers at some time of the run has no ghost node (it stays a dynamic
+// boundary), and the particles above the still water are left out, their ghost nodes are in air.
 TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
   for (const char* name : {"flume_short", "breakwater_B_quick"}) {
     const Scene sc = readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", {parseOverride("physics.boundary=mdbc")});
@@ -119,7 +120,7 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
       node[nodeOf(ps.pos[i])] = i;
       if (ps.type[i] == kParticleFluid) waterTop = std::max(waterTop, ps.pos[i][1]);
     }
-    long checked = 0;
+    long checked = 0, dynamic = 0;
     for (size_t i = 0; i < ps.size(); ++i) {
       if (ps.type[i] == kParticleFluid) continue;
       const auto [ix, iz] = nodeOf(ps.pos[i]);
@@ -132,6 +133,12 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
         }
       }
       if (!nextToWater || ps.pos[i][1] > waterTop) continue;  // above the water the ghost is in air
+      if (!hasGhost(ps.ghost[i])) {  // the bed where the piston travels stays a dynamic boundary
+        ++dynamic;
+        EXPECT_EQ(ps.type[i], kParticleFixed) << name << ": particle " << i;
+        EXPECT_LT(ps.pos[i][0], 2.0f + 1.5f) << name << ": particle " << i << " is farther from the piston than its stroke";
+        continue;
+      }
       ++checked;
       const Vec<2> ghost = ps.pos[i] + ps.ghost[i];
       bool inSolid = false;
@@ -152,6 +159,7 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
           << " dp from the water";
     }
     EXPECT_GT(checked, 100) << name;
+    EXPECT_GT(dynamic, 0) << name << ": the bed under the piston's travel";
     // The piston's foot: its bottom rests on the bed and faces no water, so it mirrors forwards.
     size_t foot = ps.size();
     for (size_t i = 0; i < ps.size(); ++i) {

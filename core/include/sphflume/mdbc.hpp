@@ -1,7 +1,7 @@
 #pragma once
 // Modified dynamic boundary conditions (mDBC, English et al. 2021): a boundary particle takes
 // its density from the water at its ghost node, its mirror image across the wall's wetted
-// surface, instead of integrating the continuity equation (where that node is wet). The dynamic boundary's particles
+// surface, instead of integrating the continuity equation. The dynamic boundary's particles
 // only feel the water within their own support, so their density lags and rings; mirroring
 // gives the wall the pressure the water has next to it, extrapolated along the density
 // gradient, and a smoother, better-balanced wall force.
@@ -32,14 +32,18 @@ SPH_HD void addGhostPair(const PhysicsParams<2>& p, const Vec<2>& rgj, float W, 
   }
 }
 
-// Below this kernel sum the ghost node is in air (fewer than a tenth of a support of water) or
-// inside another solid (the bed under a piston's foot): the wall particle then integrates its
-// continuity rate as on the dynamic boundary, so that it still resists water squeezed towards
-// it (mDBC alone let the water under a retreating piston's foot through the gap between the
-// piston and the bed: flume_short, t = 6.55 s).
+// Below this kernel sum the ghost node is in air (fewer than a tenth of a support of water):
+// the wall there is dry and unloaded (rho0).
 constexpr float kMinGhostShepard = 0.1f;
 
 SPH_HD bool ghostIsWet(const GhostSums& s) { return s.a[0][0] > kMinGhostShepard; }
+
+// A wall particle without a ghost node (offset zero) stays a dynamic boundary particle: it
+// integrates its continuity rate. generateParticles gives that to the walls whose ghost node a
+// moving solid can cover (the bed under a piston's travel): their ghost node is then inside the
+// piston, dry, and the wall would let the water through the gap between the piston's foot and
+// the bed (flume_short, t = 6.55 s), which a dynamic boundary's rising density resists.
+SPH_HD bool hasGhost(const Vec<2>& toGhost) { return toGhost[0] != 0.f || toGhost[1] != 0.f; }
 // Below this det(A) the neighbourhood is too one-sided for the gradient (a thin film, spray):
 // the Shepard mean with the hydrostatic gradient takes over.
 constexpr float kMinGhostDeterminant = 0.01f;
@@ -49,9 +53,10 @@ SPH_HD float determinant3(const float a[3][3]) {
          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
-// The boundary particle's density from its wet ghost node's sums; toGhost = r_g - r_b. Never
+// The boundary particle's density from its ghost node's sums; toGhost = r_g - r_b. Never
 // below rho0, as on the dynamic boundary (a wall must not suck water into itself).
 SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s, const Vec<2>& toGhost) {
+  if (!ghostIsWet(s)) return p.rho0;
   const float det = determinant3(s.a);
   float rho;
   if (det > kMinGhostDeterminant) {
