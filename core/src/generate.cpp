@@ -85,7 +85,8 @@ void checkFits(const Scene& sc) {
   throw SceneError(s.str());
 }
 
-// The box each moving solid's bounds sweep over the run (its motion sampled 2000 times).
+// The box each moving solid's bounds sweep (its motion sampled every 0.01 s over the first
+// 600 s, whatever the run's end time, so that a run extended by resuming it has the same walls).
 struct SweptBox {
   size_t solid;
   Point2 lo, hi;
@@ -96,8 +97,8 @@ std::vector<SweptBox> sweptBoxes(const Scene& sc) {
     const Motion* m = sc.solids[s].motion.get();
     if (!m) continue;
     double dx0 = 0.0, dx1 = 0.0, dz0 = 0.0, dz1 = 0.0;
-    for (int k = 0; k <= 2000; ++k) {
-      const double t = sc.run.endTime * k / 2000.0, dx = m->x(t), dz = m->z(t);
+    for (int k = 0; k <= 60000; ++k) {
+      const double t = 0.01 * k, dx = m->x(t), dz = m->z(t);
       dx0 = std::min(dx0, dx), dx1 = std::max(dx1, dx), dz0 = std::min(dz0, dz), dz1 = std::max(dz1, dz);
     }
     const Point2 lo = sc.solids[s].shape.boundsMin(), hi = sc.solids[s].shape.boundsMax();

@@ -15,6 +15,7 @@ RunState Simulation::state() {
   s.sampleSeconds = sampleWall_;
   s.samples = samples_;
   s.particles.set = particles_;
+  s.particles.set.ghost.clear();  // mDBC's ghost offsets follow from the scene (restore)
   backend_->downloadOrdered(s.particles);
   return s;
 }
@@ -53,7 +54,14 @@ void Simulation::restore(const RunState& s) {
   std::string why = particleMismatch(particles_, s);
   if (why.empty() && s.samples.columns != samples_.columns) why = "its gauge and probe columns are not the scene's";
   if (!why.empty()) throw CheckpointError("the checkpoint does not match the scene '" + scene_.name + "': " + why);
-  backend_->uploadOrdered(s.particles);
+  if (particles_.ghost.empty()) {
+    backend_->uploadOrdered(s.particles);
+  } else {  // mDBC: each particle's ghost offset, from the scene's generation, in the stored order
+    OrderedParticles<2> ordered = s.particles;
+    ordered.set.ghost.resize(ordered.ids.size());
+    for (size_t k = 0; k < ordered.ids.size(); ++k) ordered.set.ghost[k] = particles_.ghost[ordered.ids[k]];
+    backend_->uploadOrdered(ordered);
+  }
   particlesCurrent_ = false;
   time_ = s.time;
   lastDt_ = s.lastDt;
