@@ -8,9 +8,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 # A coarse wave flume (dp 0.3 m, 5 k particles): the piston is moving (its ramp has begun),
-# the absorber is on, and one CPU thread keeps the run about 7 s long on this machine.
+# the absorber is on, and one CPU thread keeps the run about 7 s long on this machine. mDBC
+# walls with the laminar viscosity, so that the resumed run also restores the ghost nodes and
+# the dynamic bed under the piston's travel.
 scene=(run "$scenes/flume_short.json" --set dp=0.3 --set "solids.1.box.min=[0.7,0]" --set run.end_time=1.5
-       --set run.output_interval=0.3 --backend cpu --threads 1 --frames)
+       --set run.output_interval=0.3 --set physics.boundary=mdbc --set physics.viscosity=laminar --backend cpu --threads 1 --frames)
 same() {  # same DIR_A DIR_B WHAT: gauges.csv, particles.pvd and every frame equal byte for byte
   local f ok=1
   for f in gauges.csv particles.pvd $(cd "$1" && ls frames | sed 's|^|frames/|'); do
