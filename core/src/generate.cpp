@@ -126,7 +126,10 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
   ps.ghost.assign(ps.size(), zeroVec<2>());
   std::vector<Point2> candidates;
   for (size_t n = 0; n < ps.size(); ++n) {
-    if (ps.type[n] == kParticleFluid) continue;
+    // Moving solids (pistons) stay dynamic boundaries too: with ghost nodes a water particle
+    // squeezed under a piston's foot found its interior walls unloaded and stayed inside
+    // (flume_short, from t = 4-8 s); the wave a piston makes is kinematic anyway.
+    if (ps.type[n] != kParticleFixed) continue;
     const Point2 p{ps.pos[n][0], ps.pos[n][1]};
     auto distance2 = [&](const Point2& q) { return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]); };
     const std::vector<Point2> own = sc.solids[ps.part[n] - sc.fluids.size()].shape.nearestSurfacePoints(p);

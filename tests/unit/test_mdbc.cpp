@@ -103,9 +103,9 @@ TEST(ModifiedBoundary, TankSurfaces) {
 // Every boundary particle next to the water at t = 0 (a fluid particle among its 8 lattice
 // neighbours) mirrors into the water: its ghost node lies in no solid and within 0.75 dp of a
 // fluid particle (on a fluid particle where the wall lies on the lattice; the piston's face lies
-// off it at dp 0.15). Flat walls, corners, the piston's face and the plates of a breakwater; the
-// bed that the piston covers at some time of the run has no ghost node (it stays a dynamic
-// boundary), and the particles above the still water are left out, their ghost nodes are in air.
+// off it at dp 0.15). Flat walls, corners and the plates of a breakwater; the piston and the bed
+// that it covers at some time of the run have no ghost node (they stay dynamic boundaries), and
+// the particles above the still water are left out, their ghost nodes are in air.
 TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
   for (const char* name : {"flume_short", "breakwater_B_quick"}) {
     const Scene sc = readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", {parseOverride("physics.boundary=mdbc")});
@@ -135,7 +135,6 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
       if (!nextToWater || ps.pos[i][1] > waterTop) continue;  // above the water the ghost is in air
       if (!hasGhost(ps.ghost[i])) {  // the bed where the piston travels stays a dynamic boundary
         ++dynamic;
-        EXPECT_EQ(ps.type[i], kParticleFixed) << name << ": particle " << i;
         EXPECT_LT(ps.pos[i][0], 2.0f + 1.5f) << name << ": particle " << i << " is farther from the piston than its stroke";
         continue;
       }
@@ -160,14 +159,13 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
     }
     EXPECT_GT(checked, 100) << name;
     EXPECT_GT(dynamic, 0) << name << ": the bed under the piston's travel";
-    // The piston's foot: its bottom rests on the bed and faces no water, so it mirrors forwards.
-    size_t foot = ps.size();
+    // The piston is a dynamic boundary: none of its particles has a ghost node.
+    long pistonParticles = 0;
     for (size_t i = 0; i < ps.size(); ++i) {
       if (ps.type[i] != kParticleMoving) continue;
-      if (foot == ps.size() || ps.pos[i][0] > ps.pos[foot][0] || (ps.pos[i][0] == ps.pos[foot][0] && ps.pos[i][1] < ps.pos[foot][1])) foot = i;
+      ++pistonParticles;
+      EXPECT_FALSE(hasGhost(ps.ghost[i])) << name << ": piston particle " << i;
     }
-    ASSERT_LT(foot, ps.size()) << name;
-    EXPECT_GT(ps.ghost[foot][0], 0.5f * dp) << name;
-    EXPECT_EQ(ps.ghost[foot][1], 0.f) << name;
+    EXPECT_GT(pistonParticles, 0) << name;
   }
 }
