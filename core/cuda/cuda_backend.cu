@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -81,6 +82,7 @@ class CudaBackend final : public Backend<2> {
   std::string device() const override { return device_; }
 
   void upload(const ParticleSet<2>& ps) override {
+    requireGhostNodes(cfg_, ps);
     freeBuffers();
     n_ = static_cast<int>(ps.size());
     if (ps.size() > size_t(1) << 30) throw std::runtime_error("CUDA backend: more than 2^30 particles are not supported");
@@ -101,11 +103,7 @@ class CudaBackend final : public Backend<2> {
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
-    if (cfg_.boundary == BoundaryModel::Modified) {
-      if (ps.ghost.size() != ps.size())
-        throw std::invalid_argument("mDBC needs each boundary particle's ghost node (ParticleSet::ghost, set by generateParticles)");
-      SPH_CUDA_CHECK(cudaMemcpyAsync(ghost_, ps.ghost.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
-    }
+    if (ghost_) SPH_CUDA_CHECK(cudaMemcpyAsync(ghost_, ps.ghost.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     lastEval_ = 0;
     needSort_ = true;

@@ -28,14 +28,13 @@ class CpuBackend final : public Backend<D> {
   std::string device() const override { return std::to_string(threads_) + " CPU thread" + (threads_ == 1 ? "" : "s"); }
 
   void upload(const ParticleSet<D>& ps) override {
+    requireGhostNodes(cfg_, ps);
     const size_t n = ps.size();
     pos_ = ps.pos;
     vel_ = ps.vel;
     rho_ = ps.rho;
     type_ = ps.type;
     part_ = ps.part;
-    if (cfg_.boundary == BoundaryModel::Modified && ps.ghost.size() != n)
-      throw std::invalid_argument("mDBC needs each boundary particle's ghost node (ParticleSet::ghost, set by generateParticles)");
     ghost_ = cfg_.boundary == BoundaryModel::Modified ? ps.ghost : std::vector<Vec<D>>{};
     id_.resize(n);
     std::iota(id_.begin(), id_.end(), 0u);

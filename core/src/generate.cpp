@@ -88,7 +88,6 @@ void checkFits(const Scene& sc) {
 // The box each moving solid's bounds sweep (its motion sampled every 0.01 s over the first
 // 600 s, whatever the run's end time, so that a run extended by resuming it has the same walls).
 struct SweptBox {
-  size_t solid;
   Point2 lo, hi;
 };
 std::vector<SweptBox> sweptBoxes(const Scene& sc) {
@@ -102,7 +101,7 @@ std::vector<SweptBox> sweptBoxes(const Scene& sc) {
       dx0 = std::min(dx0, dx), dx1 = std::max(dx1, dx), dz0 = std::min(dz0, dz), dz1 = std::max(dz1, dz);
     }
     const Point2 lo = sc.solids[s].shape.boundsMin(), hi = sc.solids[s].shape.boundsMax();
-    out.push_back({s, {lo[0] + dx0, lo[1] + dz0}, {hi[0] + dx1, hi[1] + dz1}});
+    out.push_back({{lo[0] + dx0, lo[1] + dz0}, {hi[0] + dx1, hi[1] + dz1}});
   }
   return out;
 }
@@ -132,13 +131,12 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
     if (ps.type[n] != kParticleFixed) continue;
     const Point2 p{ps.pos[n][0], ps.pos[n][1]};
     auto distance2 = [&](const Point2& q) { return (q[0] - p[0]) * (q[0] - p[0]) + (q[1] - p[1]) * (q[1] - p[1]); };
-    const std::vector<Point2> own = sc.solids[ps.part[n] - sc.fluids.size()].shape.nearestSurfacePoints(p);
+    const Solid& mine = sc.solids[ps.part[n] - sc.fluids.size()];
+    const std::vector<Point2> own = mine.shape.nearestSurfacePoints(p);
     candidates = own;
     for (const Solid& s : sc.solids) {
       const Point2 lo = s.shape.boundsMin(), hi = s.shape.boundsMax();
-      if (&s.shape == &sc.solids[ps.part[n] - sc.fluids.size()].shape || p[0] < lo[0] - reach || p[0] > hi[0] + reach ||
-          p[1] < lo[1] - reach || p[1] > hi[1] + reach)
-        continue;
+      if (&s == &mine || p[0] < lo[0] - reach || p[0] > hi[0] + reach || p[1] < lo[1] - reach || p[1] > hi[1] + reach) continue;
       for (const Point2& q : s.shape.nearestSurfacePoints(p))
         if (distance2(q) <= reach * reach) candidates.push_back(q);
     }
@@ -152,8 +150,7 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
     }
     const Point2 g{2.0 * q[0] - p[0], 2.0 * q[1] - p[1]};
     bool covered = false;  // by a moving solid at some time of the run: the particle stays dynamic (mdbc.hpp, hasGhost)
-    for (const SweptBox& b : swept)
-      covered = covered || (b.solid != ps.part[n] - sc.fluids.size() && g[0] > b.lo[0] && g[0] < b.hi[0] && g[1] > b.lo[1] && g[1] < b.hi[1]);
+    for (const SweptBox& b : swept) covered = covered || (g[0] > b.lo[0] && g[0] < b.hi[0] && g[1] > b.lo[1] && g[1] < b.hi[1]);
     ps.ghost[n] = covered ? zeroVec<2>() : Vec<2>{{float(g[0] - p[0]), float(g[1] - p[1])}};
   }
 }

@@ -54,14 +54,11 @@ void Simulation::restore(const RunState& s) {
   std::string why = particleMismatch(particles_, s);
   if (why.empty() && s.samples.columns != samples_.columns) why = "its gauge and probe columns are not the scene's";
   if (!why.empty()) throw CheckpointError("the checkpoint does not match the scene '" + scene_.name + "': " + why);
-  if (particles_.ghost.empty()) {
-    backend_->uploadOrdered(s.particles);
-  } else {  // mDBC: each particle's ghost offset, from the scene's generation, in the stored order
-    OrderedParticles<2> ordered = s.particles;
-    ordered.set.ghost.resize(ordered.ids.size());
-    for (size_t k = 0; k < ordered.ids.size(); ++k) ordered.set.ghost[k] = particles_.ghost[ordered.ids[k]];
-    backend_->uploadOrdered(ordered);
-  }
+  OrderedParticles<2> ordered = s.particles;
+  ordered.set.ghost.clear();  // mDBC: each particle's ghost offset, from the scene's generation, in the stored order
+  if (!particles_.ghost.empty())
+    for (unsigned i : ordered.ids) ordered.set.ghost.push_back(particles_.ghost[i]);
+  backend_->uploadOrdered(ordered);
   particlesCurrent_ = false;
   time_ = s.time;
   lastDt_ = s.lastDt;

@@ -2,7 +2,6 @@
 // The seam between the integrator and the hardware: a backend owns the particle state
 // (on the CPU or on a GPU) and performs the two force evaluations of each time step.
 #include <memory>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -94,22 +93,10 @@ class Backend {
   virtual void download(ParticleSet<D>& particles) = 0;
 
   // The state in the backend's storage order, and its inverse: a checkpoint round trip that
-  // keeps what the next step's sums depend on. out.set comes sized and named like the upload.
-  // The default goes through download/upload (generation order).
-  virtual void downloadOrdered(OrderedParticles<D>& out) {
-    download(out.set);
-    out.ids.resize(out.set.size());
-    std::iota(out.ids.begin(), out.ids.end(), 0u);
-    out.sortCells.clear();
-  }
-  virtual void uploadOrdered(const OrderedParticles<D>& in) {
-    ParticleSet<D> ps = in.set;
-    for (size_t k = 0; k < in.ids.size(); ++k) {
-      const unsigned i = in.ids[k];
-      ps.pos[i] = in.set.pos[k], ps.vel[i] = in.set.vel[k], ps.rho[i] = in.set.rho[k], ps.type[i] = in.set.type[k], ps.part[i] = in.set.part[k];
-    }
-    upload(ps);
-  }
+  // keeps what the next step's sums depend on. out.set comes sized and named like the upload;
+  // in.set's ghost offsets (mDBC) are in the stored order too.
+  virtual void downloadOrdered(OrderedParticles<D>& out) = 0;
+  virtual void uploadOrdered(const OrderedParticles<D>& in) = 0;
 
   // Bins the particles into cells and evaluates the rates at the current state.
   virtual StepMaxima beginStep() = 0;
@@ -141,6 +128,13 @@ class Backend {
   // False when timing is off.
   virtual bool phaseTimes(PhaseTimes& out) const = 0;
 };
+
+// Every backend's upload: an mDBC configuration needs the particles' ghost offsets.
+template <int D>
+void requireGhostNodes(const BackendConfig<D>& config, const ParticleSet<D>& ps) {
+  if (config.boundary == BoundaryModel::Modified && ps.ghost.size() != ps.size())
+    throw std::invalid_argument("mDBC needs each boundary particle's ghost node (ParticleSet::ghost, set by generateParticles)");
+}
 
 template <int D>
 std::unique_ptr<Backend<D>> makeCpuBackend(const BackendConfig<D>& config, int threads);

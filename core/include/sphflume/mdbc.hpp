@@ -45,6 +45,7 @@ SPH_HD bool ghostIsWet(const GhostSums& s) { return s.a[0][0] > kMinGhostShepard
 // the gap between the piston's foot and the bed (flume_short, t = 6.55 s), which a dynamic
 // boundary's rising density resists.
 SPH_HD bool hasGhost(const Vec<2>& toGhost) { return toGhost[0] != 0.f || toGhost[1] != 0.f; }
+
 // Below this det(A) the neighbourhood is too one-sided for the gradient (a thin film, spray):
 // the Shepard mean with the hydrostatic gradient takes over.
 constexpr float kMinGhostDeterminant = 0.01f;
