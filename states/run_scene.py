@@ -106,8 +106,9 @@ def write_vtp(path, data):
     w = vtkXMLPolyDataWriter()
     w.SetFileName(path)
     w.SetInputData(copy)
-    w.SetDataModeToAppended()
-    w.EncodeAppendedDataOff()
+    # Inline binary, not appended: Debian 12's expat (2.5.0-1+deb12u5, reparse deferral) makes
+    # VTK 9.2's reader fail on appended data of more than a few kB ("not well-formed").
+    w.SetDataModeToBinary()
     w.Write()
 
 

@@ -22,6 +22,16 @@ for f in ("particles.pvd", "free_surface.pvd", "gauges.csv", "wave_statistics.cs
 pvd = open(os.path.join(out, "particles.pvd")).read()
 T.check(pvd.count("<DataSet") == 6 and all(os.path.exists(os.path.join(out, "particles", "particles_%04d.vtp" % k)) for k in range(6)),
         "particles.pvd lists 6 .vtp frames")
+# Read back with VTK's own reader, as ParaView opens them (appended data broke on Debian 12).
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+for sub in ("particles", "free_surface"):
+    counts = []
+    for k in range(6):
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(os.path.join(out, sub, "%s_%04d.vtp" % (sub, k)))
+        reader.Update()
+        counts.append(reader.GetOutput().GetNumberOfPoints())
+    T.check(min(counts) > 0, "every %s frame reads back with vtkXMLPolyDataReader (points %s)" % (sub, counts))
 T.check(any(f.startswith("snapshot_velocity_") for f in os.listdir(out)), "a velocity snapshot plot")
 forces = list(csv.DictReader(open(os.path.join(out, "plate_forces.csv"))))
 T.check(len(forces) == 6 and all(T.close(float(f["force_upstream"]), 0.5 * 1000 * 9.81 * 0.25, rel=0.03) for f in forces),
