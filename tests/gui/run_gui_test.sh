@@ -9,7 +9,7 @@ mkdir -p "$out"
 result="$out/result.txt"
 rm -f "$result" "$out/checks.txt"
 SPHFLUME_PLUGIN=$plugin SPHFLUME_SCENE="$source/states/scenes/still_tank.json" SPHFLUME_GUI_OUT=$out \
-SPHFLUME_GUI_RESULT=$result bash "$source/tests/pvbatch/xvfb.sh" "$paraview" --dr \
+SPHFLUME_GUI_RESULT=$result bash "$source/states/xvfb.sh" "$paraview" --dr \
   --script="$source/tests/gui/test_animation.py" --exit >"$out/paraview.log" 2>&1
 if [ -s "$result" ]; then
   cat "$result"

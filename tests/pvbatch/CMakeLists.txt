@@ -18,7 +18,7 @@ function(sphflume_pvbatch_test name)
       message(STATUS "sph-flume: xvfb-run not found, skipping ${name}")
       return()
     endif()
-    set(command bash "${CMAKE_CURRENT_SOURCE_DIR}/xvfb.sh" "${SPHFLUME_PVBATCH}")
+    set(command bash "${PROJECT_SOURCE_DIR}/states/xvfb.sh" "${SPHFLUME_PVBATCH}")
   endif()
   add_test(NAME pvbatch_${name}
     COMMAND ${command} "${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py"
@@ -55,6 +55,7 @@ sphflume_pvbatch_test(moving)
 sphflume_pvbatch_test(checkpoint)
 sphflume_pvbatch_test(breakwater)
 sphflume_pvbatch_test(state_gui RENDER)
+sphflume_pvbatch_test(parallel_renders RENDER)
 sphflume_pvbatch_test(sloshing TIMEOUT 300)
 
 # C++ unit tests of the filters on small hand-made particle sets.
