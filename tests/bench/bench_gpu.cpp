@@ -3,9 +3,11 @@
 // evaluations, dt reduction, integration, the host's dt logic), 2-D, float32, Wendland,
 // h = sqrt(2) dp, delta-SPH (Fourtakas), artificial viscosity: the settings of the
 // DualSPHysics figures in NOTES_GPU.md.
-//   bench_gpu SCENES_DIR [million particles ...]   (default 0.25 1 4 16)
+//   bench_gpu SCENES_DIR [million particles ...] [--from RUN_DIR ...]   (default 0.25 1 4 16)
 // Prints one markdown row per case: the timed run (no phase timing), then the phase split
-// from a second, event-timed run of the same particles.
+// from a second, event-timed run of the same particles. --from RUN_DIR adds a row for each
+// run's checkpoint (`sphflume run --checkpoint-every`): a developed flow in its own scene and
+// settings, which the lattices at rest of the other rows are not.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,7 +16,9 @@
 #include <vector>
 
 #include "cuda_profile.hpp"
+#include "sphflume/checkpoint.hpp"
 #include "sphflume/cuda_backend.hpp"
+#include "sphflume/resume.hpp"
 #include "sphflume/simulation.hpp"
 
 namespace {
@@ -34,11 +38,40 @@ long advanceSteps(sph::Simulation& sim, long n, double dtGuess) {
   return sim.steps() - s0;
 }
 
+// Times about 3e8 particle-steps (60-1000 steps) from startTime on, then the phase split;
+// prints the row.
+void benchRow(sph::Simulation& sim, const char* label, double setup, double startTime) {
+  const double n = double(sim.particleCount());
+  const long want = std::max(60L, std::min(1000L, long(3e8 / n)));
+  // Warm-up: module load, first sort, allocation of CUB's scratch; and a dt estimate.
+  if (startTime > 0) sim.advanceTo(startTime);
+  const double tw = sim.time();
+  const long warm = advanceSteps(sim, 10, 0.2 * sim.constants().h / sim.constants().c0);
+  const double dtGuess = (sim.time() - tw) / double(warm);
+  const double w0 = now();
+  const long steps = advanceSteps(sim, want, dtGuess);
+  const double wall = now() - w0;
+  const double pairs = sim.interactionsPerStep();
+  // Phase split: the same run continued with event timing on (adds a sync per step).
+  auto& backend = const_cast<sph::Backend<2>&>(sim.backend());
+  backend.setPhaseTiming(true);
+  advanceSteps(sim, std::max(20L, want / 3), dtGuess);
+  sph::PhaseTimes ph;
+  backend.phaseTimes(ph);
+  backend.setPhaseTiming(false);
+  const double per = 1000.0 / double(ph.steps);  // ms -> us per step
+  const double gpuSum = ph.sortMs + ph.eval1Ms + ph.predictMs + ph.eval2Ms;
+  std::printf("| %s | %.0f | %zu | %ld | %.3f | %.3g | %.3g | %.1f | %.1f | %.0f us | %.2f | %.0f us | %.0f us | %.0f us | %.0f us | %.1f |\n",
+              label, n, sim.fluidCount(), steps, wall, n * double(steps) / wall, 2.0 * pairs * double(steps) / wall, pairs / n,
+              double(sph::cudaDeviceBytes(sim.backend())) / n, ph.sortMs * per, double(ph.sorts) / double(ph.steps), ph.eval1Ms * per, ph.predictMs * per,
+              ph.eval2Ms * per, (ph.stepWallMs - gpuSum) * per, setup);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_gpu SCENES_DIR [million particles ...]\n");
+    std::fprintf(stderr, "usage: bench_gpu SCENES_DIR [million particles ...] [--from RUN_DIR ...]\n");
     return 2;
   }
   std::string why;
@@ -48,8 +81,12 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   std::vector<double> millions;
-  for (int a = 2; a < argc; ++a) millions.push_back(std::atof(argv[a]));
-  if (millions.empty()) millions = {0.25, 1, 4, 16};
+  std::vector<std::string> runDirs;
+  for (int a = 2; a < argc; ++a) {
+    if (std::string(argv[a]) == "--from" && a + 1 < argc) runDirs.push_back(argv[++a]);
+    else millions.push_back(std::atof(argv[a]));
+  }
+  if (millions.empty() && runDirs.empty()) millions = {0.25, 1, 4, 16};
   const SceneInfo scenes[] = {{"still_tank", 0.5, 0.0}, {"dam_break", 0.125, 0.0}, {"dam_break", 0.125, 0.15}};
 
   std::printf("GPU: %s\n\n", why.c_str());
@@ -72,33 +109,25 @@ int main(int argc, char** argv) {
                                             sph::parseOverride("run.gauge_interval=100"), sph::parseOverride("run.output_interval=100")});
       sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0});
       const double setup = now() - t0;
-      const double n = double(sim.particleCount());
-      const long want = std::max(60L, std::min(1000L, long(3e8 / n)));
-      // Warm-up: module load, first sort, allocation of CUB's scratch; and a dt estimate.
-      if (si.startTime > 0) sim.advanceTo(si.startTime);
-      const double tw = sim.time();
-      const long warm = advanceSteps(sim, 10, 0.2 * sim.constants().h / sim.constants().c0);
-      const double dtGuess = (sim.time() - tw) / double(warm);
-      const double w0 = now();
-      const long steps = advanceSteps(sim, want, dtGuess);
-      const double wall = now() - w0;
-      const double pairs = sim.interactionsPerStep();
-      // Phase split: the same run continued with event timing on (adds a sync per step).
-      auto& backend = const_cast<sph::Backend<2>&>(sim.backend());
-      backend.setPhaseTiming(true);
-      advanceSteps(sim, std::max(20L, want / 3), dtGuess);
-      sph::PhaseTimes ph;
-      backend.phaseTimes(ph);
-      backend.setPhaseTiming(false);
-      const double per = 1000.0 / double(ph.steps);  // ms -> us per step
-      const double gpuSum = ph.sortMs + ph.eval1Ms + ph.predictMs + ph.eval2Ms;
       char label[64];
       std::snprintf(label, sizeof label, si.startTime > 0 ? "%s from t=%.2f s" : "%s", si.name, si.startTime);
-      std::printf("| %s | %.0f | %zu | %ld | %.3f | %.3g | %.3g | %.1f | %.1f | %.0f us | %.2f | %.0f us | %.0f us | %.0f us | %.0f us | %.1f |\n",
-                  label, n, sim.fluidCount(), steps, wall, n * double(steps) / wall, 2.0 * pairs * double(steps) / wall, pairs / n,
-                  double(sph::cudaDeviceBytes(sim.backend())) / n, ph.sortMs * per, double(ph.sorts) / double(ph.steps), ph.eval1Ms * per, ph.predictMs * per,
-                  ph.eval2Ms * per, (ph.stepWallMs - gpuSum) * per, setup);
+      benchRow(sim, label, setup, si.startTime);
       std::fflush(stdout);
+    }
+  }
+  for (const std::string& runDir : runDirs) {
+    try {
+      const double t0 = now();
+      const sph::Checkpoint c = sph::readCheckpoint(runDir + "/checkpoint");
+      const sph::Scene sc = sph::checkpointScene(c, {sph::parseOverride("run.end_time=1e6")});
+      const auto sim = sph::resumeSimulation(c, sc, sph::BackendChoice{"cuda", 0});
+      char label[256];
+      std::snprintf(label, sizeof label, "%s (%s) from its checkpoint at t=%.2f s", sc.name.c_str(), runDir.c_str(), sim->time());
+      benchRow(*sim, label, now() - t0, 0.0);
+      std::fflush(stdout);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bench_gpu: %s: %s\n", runDir.c_str(), e.what());
+      return 2;
     }
   }
   return 0;
