@@ -3,6 +3,7 @@
 vtk_module_add_module(SPHFlume::Filters
   FORCE_STATIC
   CLASSES
+    vtkSPHParticleFilter
     vtkSPHFreeSurface
     vtkSPHWaveGauge
     vtkSPHPlatePressure

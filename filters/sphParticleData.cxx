@@ -8,6 +8,7 @@
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
+#include "vtkSPHParticleFilter.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
@@ -44,6 +45,18 @@ double DataTime(vtkDataObject* data, double fallback, bool* has)
     *has = here;
   }
   return here ? data->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()) : fallback;
+}
+
+ParticleSettings CommonSettings(vtkSPHParticleFilter* filter)
+{
+  ParticleSettings s;
+  s.densityArray = filter->GetDensityArrayName() ? filter->GetDensityArrayName() : "";
+  s.typeArray = filter->GetTypeArrayName() ? filter->GetTypeArrayName() : "";
+  s.fluidType = filter->GetFluidType();
+  s.h = filter->GetSmoothingLength();
+  s.mass = filter->GetParticleMass();
+  s.kernel = filter->GetKernel();
+  return s;
 }
 
 bool ParticleData::Load(vtkPointSet* input, const ParticleSettings& s, bool needPressure, bool needPart,

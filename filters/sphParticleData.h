@@ -14,6 +14,7 @@
 class vtkDataObject;
 class vtkFieldData;
 class vtkPointSet;
+class vtkSPHParticleFilter;
 
 namespace sphvtk
 {
@@ -32,20 +33,9 @@ struct ParticleSettings
   double spacing = 0.0;    // particle spacing dp (m)
 };
 
-// The settings every filter has as properties (array names, fluid type, SPH constants), read
-// through its getters; a filter with more (pressure, part, spacing) sets those on top.
-template <class Filter>
-ParticleSettings CommonSettings(Filter* filter)
-{
-  ParticleSettings s;
-  s.densityArray = filter->GetDensityArrayName() ? filter->GetDensityArrayName() : "";
-  s.typeArray = filter->GetTypeArrayName() ? filter->GetTypeArrayName() : "";
-  s.fluidType = filter->GetFluidType();
-  s.h = filter->GetSmoothingLength();
-  s.mass = filter->GetParticleMass();
-  s.kernel = filter->GetKernel();
-  return s;
-}
+// The settings every filter has (vtkSPHParticleFilter's properties); a filter with more
+// (pressure, part, spacing) sets those on top.
+ParticleSettings CommonSettings(vtkSPHParticleFilter* filter);
 
 class ParticleData
 {

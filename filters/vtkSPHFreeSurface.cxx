@@ -9,6 +9,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -25,66 +26,32 @@
 #include <cmath>
 #include <string>
 
-vtkStandardNewMacro(vtkSPHFreeSurface);
-
-vtkSPHFreeSurface::vtkSPHFreeSurface()
-  : GridSpacingFactor(0.25)
-  , ContourValue(0.5)
-  , MinimumFluidShare(0.5)
-  , MaximumAirSideFraction(0.25)
-  , DensityArrayName(nullptr)
-  , TypeArrayName(nullptr)
-  , FluidType(0)
-  , SmoothingLength(0.0)
-  , ParticleMass(0.0)
-  , Kernel(0)
+namespace
 {
-  this->SetNumberOfOutputPorts(2);
-  this->SetDensityArrayName("Density");
-  this->SetTypeArrayName("Type");
-}
-
-vtkSPHFreeSurface::~vtkSPHFreeSurface()
+// The regular x-z grid around the fluid, padded by the kernel support and two spacings; its
+// points are laid x fastest, then z, as the interpolator's and the output's are.
+struct Grid
 {
-  this->SetDensityArrayName(nullptr);
-  this->SetTypeArrayName(nullptr);
-}
+  double X0, Z0, Ds;
+  int Nx, Nz;
 
-int vtkSPHFreeSurface::FillInputPortInformation(int, vtkInformation* info)
-{
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-  return 1;
-}
-
-int vtkSPHFreeSurface::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
+  // The bilinear interpolation of point array c at (x, z), clamped to the grid.
+  double Sample(vtkDataArray* c, double x, double z) const
   {
-    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkImageData");
-    return 1;
+    const double fi = (x - this->X0) / this->Ds, fj = (z - this->Z0) / this->Ds;
+    const int i = std::max(0, std::min(this->Nx - 2, int(std::floor(fi))));
+    const int j = std::max(0, std::min(this->Nz - 2, int(std::floor(fj))));
+    const double u = std::max(0.0, std::min(1.0, fi - i)), v = std::max(0.0, std::min(1.0, fj - j));
+    auto at = [&](int a, int b) { return c->GetComponent(vtkIdType(b) * this->Nx + a, 0); };
+    return (1 - u) * (1 - v) * at(i, j) + u * (1 - v) * at(i + 1, j) + (1 - u) * v * at(i, j + 1) + u * v * at(i + 1, j + 1);
   }
-  return this->Superclass::FillOutputPortInformation(port, info);
-}
+};
 
-int vtkSPHFreeSurface::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+// The particles in the x-y plane (z -> y), as vtkSPHInterpolator works in 2-D there, with
+// Density, Mass and FluidShare (1 fluid, 0 boundary); lo and hi bound the fluid particles.
+vtkSmartPointer<vtkPolyData> MakeSource(const sphvtk::ParticleData& p, double lo[2], double hi[2])
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkImageData* gridOut = vtkImageData::GetData(outputVector, 1);
-
-  const sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
-  sphvtk::ParticleData p;
-  std::string error;
-  if (!p.Load(input, s, false, false, error))
-  {
-    vtkErrorMacro("Free surface: " << error);
-    return 0;
-  }
-
-  // The particles in the x-y plane (z -> y), as vtkSPHInterpolator works in 2-D there.
   const vtkIdType n = vtkIdType(p.Count);
-  vtkNew<vtkPolyData> source;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
   points->SetNumberOfPoints(n);
@@ -95,7 +62,8 @@ int vtkSPHFreeSurface::RequestData(
   mass->SetNumberOfTuples(n);
   fluid->SetName("FluidShare");
   fluid->SetNumberOfTuples(n);
-  double lo[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX }, hi[2] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  lo[0] = lo[1] = VTK_DOUBLE_MAX;
+  hi[0] = hi[1] = -VTK_DOUBLE_MAX;
   for (vtkIdType i = 0; i < n; ++i)
   {
     const float x = p.X[i * p.Stride], z = p.Z[i * p.Stride];
@@ -111,26 +79,33 @@ int vtkSPHFreeSurface::RequestData(
       hi[1] = std::max(hi[1], double(z));
     }
   }
-  if (lo[0] > hi[0])
-  {
-    vtkWarningMacro("Free surface: no fluid particle");
-    return 1;
-  }
+  auto source = vtkSmartPointer<vtkPolyData>::New();
   source->SetPoints(points);
   source->GetPointData()->AddArray(density);
   source->GetPointData()->AddArray(mass);
   source->GetPointData()->AddArray(fluid);
+  return source;
+}
 
-  const double h = p.H, ds = this->GridSpacingFactor * h, pad = 2.0 * h + 2.0 * ds;
+Grid MakeGrid(const double lo[2], const double hi[2], double h, double spacingFactor)
+{
+  const double ds = spacingFactor * h, pad = 2.0 * h + 2.0 * ds;
   const int nx = int(std::ceil((hi[0] - lo[0] + 2 * pad) / ds)) + 1;
   const int nz = int(std::ceil((hi[1] - lo[1] + 2 * pad) / ds)) + 1;
+  return Grid{ lo[0] - pad, lo[1] - pad, ds, nx, nz };
+}
+
+// VolumeFraction (the Shepard sum of m/rho W) and the Shepard-normalised FluidShare on the
+// grid, in the x-y plane.
+vtkSmartPointer<vtkImageData> Interpolate(vtkPolyData* source, const Grid& g, sph::KernelKind kind, double h)
+{
   vtkNew<vtkImageData> grid;
-  grid->SetOrigin(lo[0] - pad, lo[1] - pad, 0.0);
-  grid->SetSpacing(ds, ds, ds);
-  grid->SetDimensions(nx, nz, 1);
+  grid->SetOrigin(g.X0, g.Z0, 0.0);
+  grid->SetSpacing(g.Ds, g.Ds, g.Ds);
+  grid->SetDimensions(g.Nx, g.Nz, 1);
 
   vtkSmartPointer<vtkSPHKernel> kernel;
-  if (p.Kernel == sph::KernelKind::CubicSpline)
+  if (kind == sph::KernelKind::CubicSpline)
   {
     kernel = vtkSmartPointer<vtkSPHCubicKernel>::New();
   }
@@ -153,65 +128,75 @@ int vtkSPHFreeSurface::RequestData(
   interpolator->SetNullPointsStrategyToNullValue();
   interpolator->SetNullValue(0.0);
   interpolator->Update();
-  vtkNew<vtkImageData> field;
+  auto field = vtkSmartPointer<vtkImageData>::New();
   field->ShallowCopy(interpolator->GetOutput());
   field->GetPointData()->SetActiveScalars("VolumeFraction");
+  return field;
+}
 
+// The contour VolumeFraction = value, with the field's arrays at its points.
+vtkSmartPointer<vtkPolyData> Contour(vtkImageData* field, double value)
+{
   vtkNew<vtkContourFilter> contour;
   contour->SetInputData(field);
   contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "VolumeFraction");
-  contour->SetValue(0, this->ContourValue);
+  contour->SetValue(0, value);
   vtkNew<vtkProbeFilter> probe;
   probe->SetInputConnection(contour->GetOutputPort());
   probe->SetSourceData(field);
   probe->Update();
-  vtkNew<vtkPolyData> probed;
+  auto probed = vtkSmartPointer<vtkPolyData>::New();
   probed->ShallowCopy(probe->GetOutput());
+  return probed;
+}
 
-  // The air side of each contour point: the volume fraction 2h away down its gradient. A
-  // real surface has air (about 0) there; the thin gaps SPH leaves between the water and
-  // walls or the bed (under 2h wide) have water or solid again.
+// AirSide: the volume fraction 2h away from each contour point down its gradient. A real
+// surface has air (about 0) there; the thin gaps SPH leaves between the water and walls or
+// the bed (under 2h wide) have water or solid again.
+void AddAirSide(vtkPolyData* contour, vtkImageData* field, const Grid& g, double h)
+{
   vtkDataArray* c = field->GetPointData()->GetArray("VolumeFraction");
-  auto sample = [&](double x, double y) {
-    const double fi = (x - (lo[0] - pad)) / ds, fj = (y - (lo[1] - pad)) / ds;
-    const int i = std::max(0, std::min(nx - 2, int(std::floor(fi))));
-    const int j = std::max(0, std::min(nz - 2, int(std::floor(fj))));
-    const double u = std::max(0.0, std::min(1.0, fi - i)), v = std::max(0.0, std::min(1.0, fj - j));
-    auto at = [&](int a, int b) { return c->GetComponent(vtkIdType(b) * nx + a, 0); };
-    return (1 - u) * (1 - v) * at(i, j) + u * (1 - v) * at(i + 1, j) + (1 - u) * v * at(i, j + 1) + u * v * at(i + 1, j + 1);
-  };
+  const double ds = g.Ds;
   vtkNew<vtkFloatArray> airSide;
   airSide->SetName("AirSide");
-  airSide->SetNumberOfTuples(probed->GetNumberOfPoints());
-  for (vtkIdType k = 0; k < probed->GetNumberOfPoints(); ++k)
+  airSide->SetNumberOfTuples(contour->GetNumberOfPoints());
+  for (vtkIdType k = 0; k < contour->GetNumberOfPoints(); ++k)
   {
     double q[3];
-    probed->GetPoint(k, q);
-    const double gx = (sample(q[0] + ds, q[1]) - sample(q[0] - ds, q[1])) / (2 * ds);
-    const double gy = (sample(q[0], q[1] + ds) - sample(q[0], q[1] - ds)) / (2 * ds);
-    const double g = std::hypot(gx, gy);
-    airSide->SetValue(k, g > 0 ? float(sample(q[0] - 2 * h * gx / g, q[1] - 2 * h * gy / g)) : 1.f);
+    contour->GetPoint(k, q);
+    const double gx = (g.Sample(c, q[0] + ds, q[1]) - g.Sample(c, q[0] - ds, q[1])) / (2 * ds);
+    const double gy = (g.Sample(c, q[0], q[1] + ds) - g.Sample(c, q[0], q[1] - ds)) / (2 * ds);
+    const double grad = std::hypot(gx, gy);
+    airSide->SetValue(k, grad > 0 ? float(g.Sample(c, q[0] - 2 * h * gx / grad, q[1] - 2 * h * gy / grad)) : 1.f);
   }
-  probed->GetPointData()->AddArray(airSide);
-  probed->GetPointData()->SetActiveScalars("FluidShare");
+  contour->GetPointData()->AddArray(airSide);
+}
+
+// The contour where FluidShare >= minShare and AirSide <= maxAirSide, joined into polylines.
+vtkSmartPointer<vtkPolyData> KeepSurface(vtkPolyData* contour, double minShare, double maxAirSide)
+{
+  contour->GetPointData()->SetActiveScalars("FluidShare");
   vtkNew<vtkClipPolyData> clip;
-  clip->SetInputData(probed);
-  clip->SetValue(this->MinimumFluidShare);
+  clip->SetInputData(contour);
+  clip->SetValue(minShare);
   clip->Update();
   vtkNew<vtkPolyData> shared;
   shared->ShallowCopy(clip->GetOutput());
   shared->GetPointData()->SetActiveScalars("AirSide");
   vtkNew<vtkClipPolyData> clipGaps;
   clipGaps->SetInputData(shared);
-  clipGaps->SetValue(this->MaximumAirSideFraction);
+  clipGaps->SetValue(maxAirSide);
   clipGaps->InsideOutOn();
   vtkNew<vtkStripper> stripper;
   stripper->SetInputConnection(clipGaps->GetOutputPort());
   stripper->JoinContiguousSegmentsOn();
   stripper->Update();
+  return stripper->GetOutput();
+}
 
-  // Back to the x-z plane; keep only the geometry and the fluid share.
-  vtkPolyData* line = stripper->GetOutput();
+// Back to the x-z plane; only the geometry and the fluid share.
+void WriteSurface(vtkPolyData* line, vtkPolyData* output)
+{
   vtkNew<vtkPoints> xz;
   xz->SetNumberOfPoints(line->GetNumberOfPoints());
   for (vtkIdType i = 0; i < line->GetNumberOfPoints(); ++i)
@@ -226,11 +211,14 @@ int vtkSPHFreeSurface::RequestData(
   {
     output->GetPointData()->AddArray(share);
   }
+}
 
-  // The grid, re-laid in the x-z plane (same point order: x fastest, then z).
-  gridOut->SetOrigin(lo[0] - pad, 0.0, lo[1] - pad);
-  gridOut->SetSpacing(ds, ds, ds);
-  gridOut->SetDimensions(nx, 1, nz);
+// The grid, re-laid in the x-z plane (same point order: x fastest, then z).
+void WriteGrid(vtkImageData* field, const Grid& g, vtkImageData* gridOut)
+{
+  gridOut->SetOrigin(g.X0, 0.0, g.Z0);
+  gridOut->SetSpacing(g.Ds, g.Ds, g.Ds);
+  gridOut->SetDimensions(g.Nx, 1, g.Nz);
   for (const char* name : { "VolumeFraction", "FluidShare" })
   {
     if (vtkDataArray* a = field->GetPointData()->GetArray(name))
@@ -239,6 +227,58 @@ int vtkSPHFreeSurface::RequestData(
     }
   }
   gridOut->GetPointData()->SetActiveScalars("VolumeFraction");
+}
+} // namespace
+
+vtkStandardNewMacro(vtkSPHFreeSurface);
+
+vtkSPHFreeSurface::vtkSPHFreeSurface()
+  : GridSpacingFactor(0.25)
+  , ContourValue(0.5)
+  , MinimumFluidShare(0.5)
+  , MaximumAirSideFraction(0.25)
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+vtkSPHFreeSurface::~vtkSPHFreeSurface() = default;
+
+vtkPolyData* vtkSPHFreeSurface::GetOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+int vtkSPHFreeSurface::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 1 ? "vtkImageData" : "vtkPolyData");
+  return 1;
+}
+
+int vtkSPHFreeSurface::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
+  sphvtk::ParticleData p;
+  std::string error;
+  if (!p.Load(input, sphvtk::CommonSettings(this), false, false, error))
+  {
+    vtkErrorMacro("Free surface: " << error);
+    return 0;
+  }
+  double lo[2], hi[2];
+  vtkSmartPointer<vtkPolyData> source = MakeSource(p, lo, hi);
+  if (lo[0] > hi[0])
+  {
+    vtkWarningMacro("Free surface: no fluid particle");
+    return 1;
+  }
+  const Grid grid = MakeGrid(lo, hi, p.H, this->GridSpacingFactor);
+  vtkSmartPointer<vtkImageData> field = Interpolate(source, grid, p.Kernel, p.H);
+  vtkSmartPointer<vtkPolyData> contour = Contour(field, this->ContourValue);
+  AddAirSide(contour, field, grid, p.H);
+  WriteSurface(KeepSurface(contour, this->MinimumFluidShare, this->MaximumAirSideFraction),
+    vtkPolyData::GetData(outputVector, 0));
+  WriteGrid(field, grid, vtkImageData::GetData(outputVector, 1));
   return 1;
 }
 
@@ -249,8 +289,4 @@ void vtkSPHFreeSurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ContourValue: " << this->ContourValue << "\n";
   os << indent << "MinimumFluidShare: " << this->MinimumFluidShare << "\n";
   os << indent << "MaximumAirSideFraction: " << this->MaximumAirSideFraction << "\n";
-  os << indent << "FluidType: " << this->FluidType << "\n";
-  os << indent << "SmoothingLength: " << this->SmoothingLength << "\n";
-  os << indent << "ParticleMass: " << this->ParticleMass << "\n";
-  os << indent << "Kernel: " << this->Kernel << "\n";
 }

@@ -14,21 +14,22 @@
  * Output 1 (vtkImageData): the grid (x-z plane, y = 0) with point arrays VolumeFraction
  * and FluidShare, for probing and contouring the particles as a field.
  *
- * Array names, the fluid Type value and the SPH constants are settable (for other codes'
- * particles); constants left at 0 come from the input's field data.
+ * Array names, the fluid Type value and the SPH constants: vtkSPHParticleFilter.
  */
 
 #ifndef vtkSPHFreeSurface_h
 #define vtkSPHFreeSurface_h
 
 #include "SPHFlumeFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSPHParticleFilter.h"
 
-class SPHFLUMEFILTERS_EXPORT vtkSPHFreeSurface : public vtkPolyDataAlgorithm
+class vtkPolyData;
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHFreeSurface : public vtkSPHParticleFilter
 {
 public:
   static vtkSPHFreeSurface* New();
-  vtkTypeMacro(vtkSPHFreeSurface, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSPHFreeSurface, vtkSPHParticleFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -64,42 +65,15 @@ public:
   vtkGetMacro(MaximumAirSideFraction, double);
   ///@}
 
-  ///@{
   /**
-   * Point arrays: density and particle type. Defaults Density, Type.
+   * Output 0, the free surface.
    */
-  vtkSetStringMacro(DensityArrayName);
-  vtkGetStringMacro(DensityArrayName);
-  vtkSetStringMacro(TypeArrayName);
-  vtkGetStringMacro(TypeArrayName);
-  ///@}
-
-  ///@{
-  /**
-   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
-   */
-  vtkSetMacro(FluidType, int);
-  vtkGetMacro(FluidType, int);
-  ///@}
-
-  ///@{
-  /**
-   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
-   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
-   */
-  vtkSetMacro(SmoothingLength, double);
-  vtkGetMacro(SmoothingLength, double);
-  vtkSetMacro(ParticleMass, double);
-  vtkGetMacro(ParticleMass, double);
-  vtkSetClampMacro(Kernel, int, 0, 2);
-  vtkGetMacro(Kernel, int);
-  ///@}
+  vtkPolyData* GetOutput();
 
 protected:
   vtkSPHFreeSurface();
   ~vtkSPHFreeSurface() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -107,12 +81,6 @@ protected:
   double ContourValue;
   double MinimumFluidShare;
   double MaximumAirSideFraction;
-  char* DensityArrayName;
-  char* TypeArrayName;
-  int FluidType;
-  double SmoothingLength;
-  double ParticleMass;
-  int Kernel;
 
 private:
   vtkSPHFreeSurface(const vtkSPHFreeSurface&) = delete;

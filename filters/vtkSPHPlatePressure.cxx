@@ -8,6 +8,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -16,6 +17,7 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <initializer_list>
 #include <limits>
 #include <cmath>
 #include <memory>
@@ -71,6 +73,98 @@ std::vector<std::vector<size_t>> split(std::vector<size_t> ids, Key key, double 
   }
   return groups;
 }
+void AddColumns(vtkTable* table, std::initializer_list<vtkAbstractArray*> columns)
+{
+  for (vtkAbstractArray* c : columns)
+  {
+    table->AddColumn(c);
+  }
+}
+
+// The three outputs as they fill: a sample at a time, a face, a row.
+struct Outputs
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkCellArray> Cells;
+  vtkNew<vtkDoubleArray> Pressure, Wet;
+  vtkNew<vtkIntArray> CellRow, CellPlate, CellFace;
+  vtkNew<vtkIntArray> TRow, TPlate, TFace;
+  vtkNew<vtkDoubleArray> TX, TZ, TP;
+  vtkNew<vtkIntArray> FRow;
+  vtkNew<vtkDoubleArray> FXu, FXd, FUp, FDown, FNet, FLu, FLd;
+
+  Outputs()
+  {
+    this->Pressure->SetName("Pressure");
+    this->Wet->SetName("Wet");
+    this->CellRow->SetName("Row");
+    this->CellPlate->SetName("Plate");
+    this->CellFace->SetName("Face");
+    this->TRow->SetName("row");
+    this->TPlate->SetName("plate");
+    this->TFace->SetName("face");
+    this->TX->SetName("x");
+    this->TZ->SetName("z");
+    this->TP->SetName("pressure");
+    this->FRow->SetName("row");
+    this->FXu->SetName("x_upstream");
+    this->FXd->SetName("x_downstream");
+    this->FUp->SetName("force_upstream");
+    this->FDown->SetName("force_downstream");
+    this->FNet->SetName("net_force");
+    this->FLu->SetName("level_upstream");
+    this->FLd->SetName("level_downstream");
+  }
+
+  // One point of the face polyline begun with BeginFace; pr is NaN where dry.
+  void Sample(int row, int plate, int face, double xf, double z, double pr)
+  {
+    const bool isWet = std::isfinite(pr);
+    this->Cells->InsertCellPoint(this->Points->InsertNextPoint(xf, 0.0, z));
+    this->Pressure->InsertNextValue(isWet ? pr : 0.0);
+    this->Wet->InsertNextValue(isWet ? 1.0 : 0.0);
+    this->TRow->InsertNextValue(row);
+    this->TPlate->InsertNextValue(plate);
+    this->TFace->InsertNextValue(face);
+    this->TX->InsertNextValue(xf);
+    this->TZ->InsertNextValue(z);
+    this->TP->InsertNextValue(pr);
+  }
+
+  void BeginFace(int row, int plate, int face, int samples)
+  {
+    this->Cells->InsertNextCell(samples);
+    this->CellRow->InsertNextValue(row);
+    this->CellPlate->InsertNextValue(plate);
+    this->CellFace->InsertNextValue(face);
+  }
+
+  void Row(int row, const double faceX[2], const double force[2], const double level[2])
+  {
+    this->FRow->InsertNextValue(row);
+    this->FXu->InsertNextValue(faceX[0]);
+    this->FXd->InsertNextValue(faceX[1]);
+    this->FUp->InsertNextValue(force[0]);
+    this->FDown->InsertNextValue(force[1]);
+    this->FNet->InsertNextValue(force[0] - force[1]);
+    this->FLu->InsertNextValue(level[0]);
+    this->FLd->InsertNextValue(level[1]);
+  }
+
+  void WriteTo(vtkPolyData* lines, vtkTable* profiles, vtkTable* forces)
+  {
+    lines->SetPoints(this->Points);
+    lines->SetLines(this->Cells);
+    lines->GetPointData()->AddArray(this->Pressure);
+    lines->GetPointData()->AddArray(this->Wet);
+    lines->GetPointData()->SetActiveScalars("Pressure");
+    lines->GetCellData()->AddArray(this->CellRow);
+    lines->GetCellData()->AddArray(this->CellPlate);
+    lines->GetCellData()->AddArray(this->CellFace);
+    AddColumns(profiles, { this->TRow, this->TPlate, this->TFace, this->TX, this->TZ, this->TP });
+    AddColumns(forces, { this->FRow, this->FXu, this->FXd, this->FUp, this->FDown, this->FNet, this->FLu, this->FLd });
+  }
+};
 } // namespace
 
 vtkStandardNewMacro(vtkSPHPlatePressure);
@@ -80,271 +174,225 @@ vtkSPHPlatePressure::vtkSPHPlatePressure()
   , SelectByBox(0)
   , Box{ 0, 0, 0, 0 }
   , SampleSpacing(0.0)
-  , DensityArrayName(nullptr)
   , PressureArrayName(nullptr)
-  , TypeArrayName(nullptr)
   , PartArrayName(nullptr)
-  , FluidType(0)
-  , SmoothingLength(0.0)
-  , ParticleMass(0.0)
   , ParticleSpacing(0.0)
-  , Kernel(0)
 {
   this->SetNumberOfOutputPorts(3);
-  this->SetDensityArrayName("Density");
   this->SetPressureArrayName("Pressure");
-  this->SetTypeArrayName("Type");
   this->SetPartArrayName("Part");
 }
 
 vtkSPHPlatePressure::~vtkSPHPlatePressure()
 {
   this->SetPartNames(nullptr);
-  this->SetDensityArrayName(nullptr);
   this->SetPressureArrayName(nullptr);
-  this->SetTypeArrayName(nullptr);
   this->SetPartArrayName(nullptr);
 }
 
-int vtkSPHPlatePressure::FillInputPortInformation(int, vtkInformation* info)
+vtkPolyData* vtkSPHPlatePressure::GetOutput()
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
-  return 1;
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
 }
 
 int vtkSPHPlatePressure::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  if (port > 0)
-  {
-    info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
-    return 1;
-  }
-  return this->Superclass::FillOutputPortInformation(port, info);
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port > 0 ? "vtkTable" : "vtkPolyData");
+  return 1;
 }
+
+namespace
+{
+// The particles with pressures, types and (selecting by part) parts, and a known spacing.
+bool Load(vtkSPHPlatePressure* filter, vtkPointSet* input, sphvtk::ParticleData& p, std::string& error)
+{
+  sphvtk::ParticleSettings s = sphvtk::CommonSettings(filter);
+  s.pressureArray = filter->GetPressureArrayName() ? filter->GetPressureArrayName() : "";
+  s.partArray = filter->GetPartArrayName() ? filter->GetPartArrayName() : "";
+  s.spacing = filter->GetParticleSpacing();
+  if (!p.Load(input, s, true, !filter->GetSelectByBox(), error))
+  {
+    return false;
+  }
+  if (!p.HasType)
+  {
+    error = "no point array '" + s.typeArray + "' telling fluid from boundary particles";
+    return false;
+  }
+  if (!(p.Spacing > 0))
+  {
+    error = "the particle spacing is unknown: set ParticleSpacing";
+    return false;
+  }
+  return true;
+}
+
+// The boundary particles inside box (xmin xmax zmin zmax).
+std::vector<size_t> SelectInBox(const sphvtk::ParticleData& p, const double box[4])
+{
+  std::vector<size_t> selected;
+  for (size_t i = 0; i < p.Count; ++i)
+  {
+    const double x = p.X[i * p.Stride], z = p.Z[i * p.Stride];
+    if (!p.Fluid[i] && x >= box[0] && x <= box[1] && z >= box[2] && z <= box[3])
+    {
+      selected.push_back(i);
+    }
+  }
+  return selected;
+}
+
+// The boundary particles of the parts whose name or number matches one of the patterns.
+std::vector<size_t> SelectParts(const sphvtk::ParticleData& p, const std::vector<std::string>& patterns)
+{
+  auto wanted = [&](long part) {
+    const std::string number = std::to_string(part);
+    const std::string name = part >= 0 && size_t(part) < p.PartNames.size() ? p.PartNames[size_t(part)] : number;
+    for (const std::string& pat : patterns)
+    {
+      if (matches(pat, name) || matches(pat, number))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<size_t> selected;
+  for (size_t i = 0; i < p.Count; ++i)
+  {
+    if (!p.Fluid[i] && wanted(p.Part[i]))
+    {
+      selected.push_back(i);
+    }
+  }
+  return selected;
+}
+
+// The words of PartNames, separated by commas or spaces.
+std::vector<std::string> Patterns(const char* partNames)
+{
+  std::string names = partNames ? partNames : "";
+  std::replace(names.begin(), names.end(), ',', ' ');
+  std::istringstream words(names);
+  std::vector<std::string> patterns;
+  for (std::string w; words >> w;)
+  {
+    patterns.push_back(w);
+  }
+  return patterns;
+}
+
+bool Select(vtkSPHPlatePressure* filter, const sphvtk::ParticleData& p, std::vector<size_t>& selected, std::string& error)
+{
+  if (filter->GetSelectByBox())
+  {
+    selected = SelectInBox(p, filter->GetBox());
+  }
+  else
+  {
+    const std::vector<std::string> patterns = Patterns(filter->GetPartNames());
+    if (patterns.empty())
+    {
+      error = "no parts named: set PartNames (or SelectByBox and Box)";
+      return false;
+    }
+    selected = SelectParts(p, patterns);
+  }
+  if (selected.empty())
+  {
+    error = "the selection holds no boundary particle";
+    return false;
+  }
+  return true;
+}
+
+// Row r of plates (their particles): the faces of each plate sampled every ds up the plate
+// over the fluid on the face's side only, and the row's forces and levels.
+void SampleRow(const sphvtk::ParticleData& p, int r, const std::vector<size_t>& row, double ds, Outputs& out)
+{
+  const double dp = p.Spacing;
+  auto X = [&](size_t i) { return double(p.X[i * p.Stride]); };
+  auto Z = [&](size_t i) { return double(p.Z[i * p.Stride]); };
+  const double rxMin = X(row.front()), rxMax = X(row.back());
+  const double xc = 0.5 * (rxMin + rxMax);
+  // The fluid on each side of the row, as its own particle set: the probes and the
+  // water level at a face see only the water touching that face.
+  Side sides[2];
+  for (size_t i = 0; i < p.Count; ++i)
+  {
+    if (p.Fluid[i])
+    {
+      sides[X(i) < xc ? 0 : 1].Add(X(i), Z(i), p.Density[i], p.Pressure[i]);
+    }
+  }
+  std::unique_ptr<sph::GaugeIndex> index[2];
+  double level[2];
+  const double faceX[2] = { rxMin - 0.5 * dp, rxMax + 0.5 * dp };
+  for (int f = 0; f < 2; ++f)
+  {
+    index[f] = std::make_unique<sph::GaugeIndex>(sides[f].View(p.Mass), p.Kernel, p.H);
+    // The water level 2h off the face (where the kernel no longer reaches the plate).
+    const double xl = faceX[f] + (f == 0 ? -2.0 : 2.0) * p.H;
+    level[f] = sides[f].Empty() ? std::numeric_limits<double>::quiet_NaN()
+                                : index[f]->waterLevel(xl, sides[f].ZMin - 2.0 * p.H, sides[f].ZMax + 2.0 * p.H);
+  }
+  double force[2] = { 0.0, 0.0 };
+
+  const auto plates = split(row, Z, 1.5 * dp);
+  for (size_t k = 0; k < plates.size(); ++k)
+  {
+    double xMin = X(plates[k].front()), xMax = xMin;
+    for (size_t i : plates[k])
+    {
+      xMin = std::min(xMin, X(i));
+      xMax = std::max(xMax, X(i));
+    }
+    const double z0 = Z(plates[k].front()) - 0.5 * dp, z1 = Z(plates[k].back()) + 0.5 * dp;
+    const int n = std::max(2, int(std::ceil((z1 - z0) / ds - 1e-9)) + 1);
+    for (int face = 0; face < 2; ++face)
+    {
+      const double xf = face == 0 ? xMin - 0.5 * dp : xMax + 0.5 * dp;
+      out.BeginFace(r, int(k), face, n);
+      double prevZ = 0.0, prevP = 0.0;
+      for (int m = 0; m < n; ++m)
+      {
+        const double z = z0 + (z1 - z0) * m / (n - 1);
+        // Wet: below the water level beside the face and with fluid within reach.
+        const double pr = z <= level[face] ? index[face]->probePressure(xf, z) : std::numeric_limits<double>::quiet_NaN();
+        const double pv = std::isfinite(pr) ? pr : 0.0;
+        out.Sample(r, int(k), face, xf, z, pr);
+        if (m > 0)
+        {
+          force[face] += 0.5 * (pv + prevP) * (z - prevZ);
+        }
+        prevZ = z;
+        prevP = pv;
+      }
+    }
+  }
+  out.Row(r, faceX, force, level);
+}
+} // namespace
 
 int vtkSPHPlatePressure::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkPolyData* lines = vtkPolyData::GetData(outputVector, 0);
-  vtkTable* profiles = vtkTable::GetData(outputVector, 1);
-  vtkTable* forces = vtkTable::GetData(outputVector, 2);
-
-  sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
-  s.pressureArray = this->PressureArrayName ? this->PressureArrayName : "";
-  s.partArray = this->PartArrayName ? this->PartArrayName : "";
-  s.spacing = this->ParticleSpacing;
   sphvtk::ParticleData p;
+  std::vector<size_t> selected;
   std::string error;
-  if (!p.Load(input, s, true, !this->SelectByBox, error))
+  if (!Load(this, vtkPointSet::GetData(inputVector[0], 0), p, error) || !Select(this, p, selected, error))
   {
     vtkErrorMacro("Plate pressure: " << error);
     return 0;
   }
-  if (!p.HasType)
-  {
-    vtkErrorMacro("Plate pressure: no point array '" << s.typeArray << "' telling fluid from boundary particles");
-    return 0;
-  }
-  const double dp = p.Spacing;
-  if (!(dp > 0))
-  {
-    vtkErrorMacro("Plate pressure: the particle spacing is unknown: set ParticleSpacing");
-    return 0;
-  }
-
-  // The selected boundary particles.
-  std::vector<size_t> selected;
-  if (this->SelectByBox)
-  {
-    for (size_t i = 0; i < p.Count; ++i)
-    {
-      const double x = p.X[i * p.Stride], z = p.Z[i * p.Stride];
-      if (!p.Fluid[i] && x >= this->Box[0] && x <= this->Box[1] && z >= this->Box[2] && z <= this->Box[3])
-      {
-        selected.push_back(i);
-      }
-    }
-  }
-  else
-  {
-    std::vector<std::string> patterns;
-    std::string names = this->PartNames ? this->PartNames : "";
-    std::replace(names.begin(), names.end(), ',', ' ');
-    std::istringstream words(names);
-    for (std::string w; words >> w;)
-    {
-      patterns.push_back(w);
-    }
-    if (patterns.empty())
-    {
-      vtkErrorMacro("Plate pressure: no parts named: set PartNames (or SelectByBox and Box)");
-      return 0;
-    }
-    auto wanted = [&](long part) {
-      const std::string number = std::to_string(part);
-      const std::string name = part >= 0 && size_t(part) < p.PartNames.size() ? p.PartNames[size_t(part)] : number;
-      for (const std::string& pat : patterns)
-      {
-        if (matches(pat, name) || matches(pat, number))
-        {
-          return true;
-        }
-      }
-      return false;
-    };
-    for (size_t i = 0; i < p.Count; ++i)
-    {
-      if (!p.Fluid[i] && wanted(p.Part[i]))
-      {
-        selected.push_back(i);
-      }
-    }
-  }
-  if (selected.empty())
-  {
-    vtkErrorMacro("Plate pressure: the selection holds no boundary particle");
-    return 0;
-  }
-
-  const double ds = this->SampleSpacing > 0 ? this->SampleSpacing : 0.5 * dp;
-  auto X = [&](size_t i) { return double(p.X[i * p.Stride]); };
-  auto Z = [&](size_t i) { return double(p.Z[i * p.Stride]); };
-
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkCellArray> cells;
-  vtkNew<vtkDoubleArray> pressure, wet;
-  pressure->SetName("Pressure");
-  wet->SetName("Wet");
-  vtkNew<vtkIntArray> cellRow, cellPlate, cellFace;
-  cellRow->SetName("Row");
-  cellPlate->SetName("Plate");
-  cellFace->SetName("Face");
-  vtkNew<vtkIntArray> tRow, tPlate, tFace;
-  tRow->SetName("row");
-  tPlate->SetName("plate");
-  tFace->SetName("face");
-  vtkNew<vtkDoubleArray> tX, tZ, tP;
-  tX->SetName("x");
-  tZ->SetName("z");
-  tP->SetName("pressure");
-  vtkNew<vtkIntArray> fRow;
-  fRow->SetName("row");
-  vtkNew<vtkDoubleArray> fXu, fXd, fUp, fDown, fNet;
-  fXu->SetName("x_upstream");
-  fXd->SetName("x_downstream");
-  fUp->SetName("force_upstream");
-  fDown->SetName("force_downstream");
-  fNet->SetName("net_force");
-  vtkNew<vtkDoubleArray> fLu, fLd;
-  fLu->SetName("level_upstream");
-  fLd->SetName("level_downstream");
-
-  const auto rows = split(selected, X, 1.5 * dp);
+  const double ds = this->SampleSpacing > 0 ? this->SampleSpacing : 0.5 * p.Spacing;
+  Outputs out;
+  const auto rows = split(selected, [&](size_t i) { return double(p.X[i * p.Stride]); }, 1.5 * p.Spacing);
   for (size_t r = 0; r < rows.size(); ++r)
   {
-    double rxMin = X(rows[r].front()), rxMax = X(rows[r].back());
-    const double xc = 0.5 * (rxMin + rxMax);
-    // The fluid on each side of the row, as its own particle set: the probes and the
-    // water level at a face see only the water touching that face.
-    Side sides[2];
-    for (size_t i = 0; i < p.Count; ++i)
-    {
-      if (p.Fluid[i])
-      {
-        sides[X(i) < xc ? 0 : 1].Add(X(i), Z(i), p.Density[i], p.Pressure[i]);
-      }
-    }
-    std::unique_ptr<sph::GaugeIndex> index[2];
-    double level[2];
-    const double faceX[2] = { rxMin - 0.5 * dp, rxMax + 0.5 * dp };
-    for (int f = 0; f < 2; ++f)
-    {
-      index[f] = std::make_unique<sph::GaugeIndex>(sides[f].View(p.Mass), p.Kernel, p.H);
-      // The water level 2h off the face (where the kernel no longer reaches the plate).
-      const double xl = faceX[f] + (f == 0 ? -2.0 : 2.0) * p.H;
-      level[f] = sides[f].Empty() ? std::numeric_limits<double>::quiet_NaN()
-                                  : index[f]->waterLevel(xl, sides[f].ZMin - 2.0 * p.H, sides[f].ZMax + 2.0 * p.H);
-    }
-    double force[2] = { 0.0, 0.0 };
-
-    const auto plates = split(rows[r], Z, 1.5 * dp);
-    for (size_t k = 0; k < plates.size(); ++k)
-    {
-      double xMin = X(plates[k].front()), xMax = xMin;
-      for (size_t i : plates[k])
-      {
-        xMin = std::min(xMin, X(i));
-        xMax = std::max(xMax, X(i));
-      }
-      const double z0 = Z(plates[k].front()) - 0.5 * dp, z1 = Z(plates[k].back()) + 0.5 * dp;
-      const int n = std::max(2, int(std::ceil((z1 - z0) / ds - 1e-9)) + 1);
-      for (int face = 0; face < 2; ++face)
-      {
-        const double xf = face == 0 ? xMin - 0.5 * dp : xMax + 0.5 * dp;
-        const sph::GaugeIndex& probe = *index[face];
-        cells->InsertNextCell(n);
-        double prevZ = 0.0, prevP = 0.0;
-        for (int m = 0; m < n; ++m)
-        {
-          const double z = z0 + (z1 - z0) * m / (n - 1);
-          // Wet: below the water level beside the face and with fluid within reach.
-          const double pr = z <= level[face] ? probe.probePressure(xf, z) : std::numeric_limits<double>::quiet_NaN();
-          const bool isWet = std::isfinite(pr);
-          const double pv = isWet ? pr : 0.0;
-          cells->InsertCellPoint(points->InsertNextPoint(xf, 0.0, z));
-          pressure->InsertNextValue(pv);
-          wet->InsertNextValue(isWet ? 1.0 : 0.0);
-          tRow->InsertNextValue(int(r));
-          tPlate->InsertNextValue(int(k));
-          tFace->InsertNextValue(face);
-          tX->InsertNextValue(xf);
-          tZ->InsertNextValue(z);
-          tP->InsertNextValue(pr);
-          if (m > 0)
-          {
-            force[face] += 0.5 * (pv + prevP) * (z - prevZ);
-          }
-          prevZ = z;
-          prevP = pv;
-        }
-        cellRow->InsertNextValue(int(r));
-        cellPlate->InsertNextValue(int(k));
-        cellFace->InsertNextValue(face);
-      }
-    }
-    fRow->InsertNextValue(int(r));
-    fXu->InsertNextValue(faceX[0]);
-    fXd->InsertNextValue(faceX[1]);
-    fUp->InsertNextValue(force[0]);
-    fDown->InsertNextValue(force[1]);
-    fNet->InsertNextValue(force[0] - force[1]);
-    fLu->InsertNextValue(level[0]);
-    fLd->InsertNextValue(level[1]);
+    SampleRow(p, int(r), rows[r], ds, out);
   }
-
-  lines->SetPoints(points);
-  lines->SetLines(cells);
-  lines->GetPointData()->AddArray(pressure);
-  lines->GetPointData()->AddArray(wet);
-  lines->GetPointData()->SetActiveScalars("Pressure");
-  lines->GetCellData()->AddArray(cellRow);
-  lines->GetCellData()->AddArray(cellPlate);
-  lines->GetCellData()->AddArray(cellFace);
-  profiles->AddColumn(tRow);
-  profiles->AddColumn(tPlate);
-  profiles->AddColumn(tFace);
-  profiles->AddColumn(tX);
-  profiles->AddColumn(tZ);
-  profiles->AddColumn(tP);
-  forces->AddColumn(fRow);
-  forces->AddColumn(fXu);
-  forces->AddColumn(fXd);
-  forces->AddColumn(fUp);
-  forces->AddColumn(fDown);
-  forces->AddColumn(fNet);
-  forces->AddColumn(fLu);
-  forces->AddColumn(fLd);
+  out.WriteTo(vtkPolyData::GetData(outputVector, 0), vtkTable::GetData(outputVector, 1), vtkTable::GetData(outputVector, 2));
   return 1;
 }
 
@@ -355,9 +403,7 @@ void vtkSPHPlatePressure::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SelectByBox: " << this->SelectByBox << "\n";
   os << indent << "Box: " << this->Box[0] << " " << this->Box[1] << " " << this->Box[2] << " " << this->Box[3] << "\n";
   os << indent << "SampleSpacing: " << this->SampleSpacing << "\n";
-  os << indent << "FluidType: " << this->FluidType << "\n";
-  os << indent << "SmoothingLength: " << this->SmoothingLength << "\n";
-  os << indent << "ParticleMass: " << this->ParticleMass << "\n";
+  os << indent << "PressureArrayName: " << (this->PressureArrayName ? this->PressureArrayName : "") << "\n";
+  os << indent << "PartArrayName: " << (this->PartArrayName ? this->PartArrayName : "") << "\n";
   os << indent << "ParticleSpacing: " << this->ParticleSpacing << "\n";
-  os << indent << "Kernel: " << this->Kernel << "\n";
 }

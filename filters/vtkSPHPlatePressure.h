@@ -30,13 +30,15 @@
 #define vtkSPHPlatePressure_h
 
 #include "SPHFlumeFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkSPHParticleFilter.h"
 
-class SPHFLUMEFILTERS_EXPORT vtkSPHPlatePressure : public vtkPolyDataAlgorithm
+class vtkPolyData;
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHPlatePressure : public vtkSPHParticleFilter
 {
 public:
   static vtkSPHPlatePressure* New();
-  vtkTypeMacro(vtkSPHPlatePressure, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkSPHPlatePressure, vtkSPHParticleFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -69,46 +71,31 @@ public:
 
   ///@{
   /**
-   * Point arrays: density, pressure, type, part. Defaults Density, Pressure, Type, Part.
+   * Point arrays: pressure and part. Defaults Pressure, Part.
    */
-  vtkSetStringMacro(DensityArrayName);
-  vtkGetStringMacro(DensityArrayName);
   vtkSetStringMacro(PressureArrayName);
   vtkGetStringMacro(PressureArrayName);
-  vtkSetStringMacro(TypeArrayName);
-  vtkGetStringMacro(TypeArrayName);
   vtkSetStringMacro(PartArrayName);
   vtkGetStringMacro(PartArrayName);
   ///@}
 
   ///@{
   /**
-   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
+   * Particle spacing dp (m); 0 takes it from the input's field data.
    */
-  vtkSetMacro(FluidType, int);
-  vtkGetMacro(FluidType, int);
-  ///@}
-
-  ///@{
-  /**
-   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
-   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
-   */
-  vtkSetMacro(SmoothingLength, double);
-  vtkGetMacro(SmoothingLength, double);
-  vtkSetMacro(ParticleMass, double);
-  vtkGetMacro(ParticleMass, double);
   vtkSetMacro(ParticleSpacing, double);
   vtkGetMacro(ParticleSpacing, double);
-  vtkSetClampMacro(Kernel, int, 0, 2);
-  vtkGetMacro(Kernel, int);
   ///@}
+
+  /**
+   * Output 0, the face polylines.
+   */
+  vtkPolyData* GetOutput();
 
 protected:
   vtkSPHPlatePressure();
   ~vtkSPHPlatePressure() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -116,15 +103,9 @@ protected:
   vtkTypeBool SelectByBox;
   double Box[4];
   double SampleSpacing;
-  char* DensityArrayName;
   char* PressureArrayName;
-  char* TypeArrayName;
   char* PartArrayName;
-  int FluidType;
-  double SmoothingLength;
-  double ParticleMass;
   double ParticleSpacing;
-  int Kernel;
 
 private:
   vtkSPHPlatePressure(const vtkSPHPlatePressure&) = delete;

@@ -8,6 +8,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -15,6 +16,7 @@
 #include "vtkTable.h"
 
 #include <array>
+#include <initializer_list>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -30,7 +32,155 @@ struct vtkSPHWaveGauge::Internals
   std::vector<std::string> Names, ProbeNames;
   std::vector<double> X, ProbeX, ProbeZ;
   std::vector<std::vector<double>> Rows;
+
+  // The gauges and probes of this update: the scene's (when used), then the added ones.
+  void Collect(const sphvtk::ParticleData& p, bool sceneGauges, bool sceneProbes);
+  // Time, each gauge's level, each probe's pressure.
+  std::vector<double> Sample(const sphvtk::ParticleData& p, double time, double zMin, double zMax) const;
+  void WriteLevels(vtkTable* levels) const;
+  void WriteStatistics(vtkTable* stats, double windowStart, double windowEnd) const;
 };
+
+void vtkSPHWaveGauge::Internals::Collect(const sphvtk::ParticleData& p, bool sceneGauges, bool sceneProbes)
+{
+  this->Names.clear();
+  this->X.clear();
+  this->ProbeNames.clear();
+  this->ProbeX.clear();
+  this->ProbeZ.clear();
+  this->Rows.clear();
+  if (sceneGauges)
+  {
+    this->Names = p.GaugeNames;
+    this->X = p.GaugeX;
+  }
+  if (sceneProbes)
+  {
+    this->ProbeNames = p.ProbeNames;
+    this->ProbeX = p.ProbeX;
+    this->ProbeZ = p.ProbeZ;
+  }
+  for (const auto& q : this->Probes)
+  {
+    std::ostringstream name;
+    name << "p(" << q[0] << "," << q[1] << ")";
+    this->ProbeNames.push_back(name.str());
+    this->ProbeX.push_back(q[0]);
+    this->ProbeZ.push_back(q[1]);
+  }
+  for (double x : this->Positions)
+  {
+    std::ostringstream name;
+    name << "x=" << x;
+    this->Names.push_back(name.str());
+    this->X.push_back(x);
+  }
+}
+
+std::vector<double> vtkSPHWaveGauge::Internals::Sample(
+  const sphvtk::ParticleData& p, double time, double zMin, double zMax) const
+{
+  std::vector<double> columns(this->X);
+  columns.insert(columns.end(), this->ProbeX.begin(), this->ProbeX.end());
+  const sph::GaugeIndex index(p.View(), p.Kernel, p.H, columns);
+  std::vector<double> row{ time };
+  for (double x : this->X)
+  {
+    row.push_back(index.waterLevel(x, zMin, zMax));
+  }
+  for (size_t q = 0; q < this->ProbeX.size(); ++q)
+  {
+    row.push_back(index.probePressure(this->ProbeX[q], this->ProbeZ[q]));
+  }
+  return row;
+}
+
+void vtkSPHWaveGauge::Internals::WriteLevels(vtkTable* levels) const
+{
+  std::vector<vtkNew<vtkDoubleArray>> cols(this->X.size() + this->ProbeX.size() + 1);
+  cols[0]->SetName("time");
+  for (size_t g = 0; g < this->X.size(); ++g)
+  {
+    cols[g + 1]->SetName(this->Names[g].c_str());
+  }
+  for (size_t q = 0; q < this->ProbeX.size(); ++q)
+  {
+    cols[this->X.size() + q + 1]->SetName(this->ProbeNames[q].c_str());
+  }
+  for (const auto& r : this->Rows)
+  {
+    for (size_t c = 0; c < cols.size(); ++c)
+    {
+      cols[c]->InsertNextValue(r[c]);
+    }
+  }
+  for (auto& c : cols)
+  {
+    levels->AddColumn(c);
+  }
+}
+
+void vtkSPHWaveGauge::Internals::WriteStatistics(vtkTable* stats, double windowStart, double windowEnd) const
+{
+  vtkNew<vtkStringArray> gauge;
+  gauge->SetName("gauge");
+  vtkNew<vtkDoubleArray> x, meanLevel, meanHeight, maxHeight;
+  x->SetName("x");
+  meanLevel->SetName("mean_level");
+  meanHeight->SetName("mean_height");
+  maxHeight->SetName("max_height");
+  vtkNew<vtkIntArray> waves, samples;
+  waves->SetName("waves");
+  samples->SetName("samples");
+  std::vector<double> t;
+  for (const auto& r : this->Rows)
+  {
+    t.push_back(r[0]);
+  }
+  for (size_t g = 0; g < this->X.size(); ++g)
+  {
+    std::vector<double> level;
+    for (const auto& r : this->Rows)
+    {
+      level.push_back(r[g + 1]);
+    }
+    const sph::WaveStatistics w = sph::waveStatistics(t, level, windowStart, windowEnd);
+    gauge->InsertNextValue(this->Names[g]);
+    x->InsertNextValue(this->X[g]);
+    meanLevel->InsertNextValue(w.meanLevel);
+    meanHeight->InsertNextValue(w.meanHeight);
+    maxHeight->InsertNextValue(w.maxHeight);
+    waves->InsertNextValue(w.waves);
+    samples->InsertNextValue(w.samples);
+  }
+  for (vtkAbstractArray* c : std::initializer_list<vtkAbstractArray*>{ gauge, x, meanLevel, meanHeight, maxHeight, waves, samples })
+  {
+    stats->AddColumn(c);
+  }
+}
+
+namespace
+{
+// The vertical range of the level scan: the filter's when set, else the run's own
+// (GaugeZMin/GaugeZMax), else the particles' z bounds widened by 2h.
+void ScanRange(const sphvtk::ParticleData& p, double& zMin, double& zMax)
+{
+  if (zMax > zMin)
+  {
+    return;
+  }
+  if (p.HasGaugeRange)
+  {
+    zMin = p.GaugeZMin;
+    zMax = p.GaugeZMax;
+  }
+  else
+  {
+    zMin = p.Bounds[4] - 2.0 * p.H;
+    zMax = p.Bounds[5] + 2.0 * p.H;
+  }
+}
+} // namespace
 
 vtkStandardNewMacro(vtkSPHWaveGauge);
 
@@ -42,26 +192,21 @@ vtkSPHWaveGauge::vtkSPHWaveGauge()
   , WindowEnd(0.0)
   , LevelZMin(0.0)
   , LevelZMax(0.0)
-  , DensityArrayName(nullptr)
-  , TypeArrayName(nullptr)
   , PressureArrayName(nullptr)
-  , FluidType(0)
-  , SmoothingLength(0.0)
-  , ParticleMass(0.0)
-  , Kernel(0)
   , Internal(new Internals)
 {
   this->SetNumberOfOutputPorts(2);
-  this->SetDensityArrayName("Density");
-  this->SetTypeArrayName("Type");
   this->SetPressureArrayName("Pressure");
 }
 
 vtkSPHWaveGauge::~vtkSPHWaveGauge()
 {
-  this->SetDensityArrayName(nullptr);
-  this->SetTypeArrayName(nullptr);
   this->SetPressureArrayName(nullptr);
+}
+
+vtkTable* vtkSPHWaveGauge::GetOutput(int port)
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(port));
 }
 
 void vtkSPHWaveGauge::AddProbe(double x, double z)
@@ -94,9 +239,9 @@ void vtkSPHWaveGauge::RemoveAllGaugePositions()
   }
 }
 
-int vtkSPHWaveGauge::FillInputPortInformation(int, vtkInformation* info)
+int vtkSPHWaveGauge::FillOutputPortInformation(int, vtkInformation* info)
 {
-  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), "vtkTable");
   return 1;
 }
 
@@ -137,13 +282,17 @@ int vtkSPHWaveGauge::RequestUpdateExtent(
   return 1;
 }
 
+void vtkSPHWaveGauge::StopWalk(vtkInformation* request)
+{
+  this->Internal->Current = 0;
+  request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+}
+
 int vtkSPHWaveGauge::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   Internals& in = *this->Internal;
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
-  vtkTable* levels = vtkTable::GetData(outputVector, 0);
-  vtkTable* stats = vtkTable::GetData(outputVector, 1);
   const bool walking = this->ComputeOverAllTimeSteps && !in.InputTimes.empty();
   if (walking && in.Current != 0 && !request->Has(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING()))
   {
@@ -153,95 +302,34 @@ int vtkSPHWaveGauge::RequestData(
     return 1;
   }
 
-  const sphvtk::ParticleSettings s = sphvtk::CommonSettings(this);
   sphvtk::ParticleData p;
   std::string error;
-  if (!p.Load(input, s, false, false, error))
+  if (!p.Load(input, sphvtk::CommonSettings(this), false, false, error))
   {
     vtkErrorMacro("Wave gauge: " << error);
-    in.Current = 0;
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    this->StopWalk(request);
     return 0;
   }
-
   if (!walking || in.Current == 0)
   {
-    in.Names.clear();
-    in.X.clear();
-    in.ProbeNames.clear();
-    in.ProbeX.clear();
-    in.ProbeZ.clear();
-    in.Rows.clear();
-    if (this->UseSceneGauges)
-    {
-      in.Names = p.GaugeNames;
-      in.X = p.GaugeX;
-    }
-    if (this->UseSceneProbes)
-    {
-      in.ProbeNames = p.ProbeNames;
-      in.ProbeX = p.ProbeX;
-      in.ProbeZ = p.ProbeZ;
-    }
-    for (const auto& q : in.Probes)
-    {
-      std::ostringstream name;
-      name << "p(" << q[0] << "," << q[1] << ")";
-      in.ProbeNames.push_back(name.str());
-      in.ProbeX.push_back(q[0]);
-      in.ProbeZ.push_back(q[1]);
-    }
-    for (double x : in.Positions)
-    {
-      std::ostringstream name;
-      name << "x=" << x;
-      in.Names.push_back(name.str());
-      in.X.push_back(x);
-    }
+    in.Collect(p, this->UseSceneGauges, this->UseSceneProbes);
   }
   if (!in.ProbeX.empty() && !p.LoadPressure(input, this->PressureArrayName ? this->PressureArrayName : "", error))
   {
     vtkErrorMacro("Wave gauge: " << error);
-    in.Current = 0;
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    this->StopWalk(request);
     return 0;
   }
   if (in.X.empty() && in.ProbeX.empty())
   {
     vtkErrorMacro("Wave gauge: no gauges: add gauge positions (the input names no scene gauges)");
-    in.Current = 0;
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
+    this->StopWalk(request);
     return 0;
   }
 
   double zMin = this->LevelZMin, zMax = this->LevelZMax;
-  if (!(zMax > zMin))
-  {
-    if (p.HasGaugeRange)
-    {
-      zMin = p.GaugeZMin;
-      zMax = p.GaugeZMax;
-    }
-    else
-    {
-      zMin = p.Bounds[4] - 2.0 * p.H;
-      zMax = p.Bounds[5] + 2.0 * p.H;
-    }
-  }
-  std::vector<double> columns(in.X);
-  columns.insert(columns.end(), in.ProbeX.begin(), in.ProbeX.end());
-  const sph::GaugeIndex index(p.View(), p.Kernel, p.H, columns);
-  std::vector<double> row{ walking ? sphvtk::DataTime(input, in.InputTimes[in.Current]) : p.Time };
-  for (double x : in.X)
-  {
-    row.push_back(index.waterLevel(x, zMin, zMax));
-  }
-  for (size_t q = 0; q < in.ProbeX.size(); ++q)
-  {
-    row.push_back(index.probePressure(in.ProbeX[q], in.ProbeZ[q]));
-  }
-  in.Rows.push_back(row);
-
+  ScanRange(p, zMin, zMax);
+  in.Rows.push_back(in.Sample(p, walking ? sphvtk::DataTime(input, in.InputTimes[in.Current]) : p.Time, zMin, zMax));
   if (walking)
   {
     this->UpdateProgress(double(in.Current + 1) / double(in.InputTimes.size()));
@@ -250,72 +338,10 @@ int vtkSPHWaveGauge::RequestData(
       request->Set(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING(), 1);
       return 1;
     }
-    request->Remove(vtkStreamingDemandDrivenPipeline::CONTINUE_EXECUTING());
-    in.Current = 0;
+    this->StopWalk(request);
   }
-
-  // Output 0: the levels.
-  std::vector<vtkNew<vtkDoubleArray>> cols(in.X.size() + in.ProbeX.size() + 1);
-  cols[0]->SetName("time");
-  for (size_t g = 0; g < in.X.size(); ++g)
-  {
-    cols[g + 1]->SetName(in.Names[g].c_str());
-  }
-  for (size_t q = 0; q < in.ProbeX.size(); ++q)
-  {
-    cols[in.X.size() + q + 1]->SetName(in.ProbeNames[q].c_str());
-  }
-  for (const auto& r : in.Rows)
-  {
-    for (size_t c = 0; c < cols.size(); ++c)
-    {
-      cols[c]->InsertNextValue(r[c]);
-    }
-  }
-  for (auto& c : cols)
-  {
-    levels->AddColumn(c);
-  }
-
-  // Output 1: the statistics per gauge.
-  vtkNew<vtkStringArray> gauge;
-  gauge->SetName("gauge");
-  vtkNew<vtkDoubleArray> x, meanLevel, meanHeight, maxHeight;
-  x->SetName("x");
-  meanLevel->SetName("mean_level");
-  meanHeight->SetName("mean_height");
-  maxHeight->SetName("max_height");
-  vtkNew<vtkIntArray> waves, samples;
-  waves->SetName("waves");
-  samples->SetName("samples");
-  std::vector<double> t;
-  for (const auto& r : in.Rows)
-  {
-    t.push_back(r[0]);
-  }
-  for (size_t g = 0; g < in.X.size(); ++g)
-  {
-    std::vector<double> level;
-    for (const auto& r : in.Rows)
-    {
-      level.push_back(r[g + 1]);
-    }
-    const sph::WaveStatistics w = sph::waveStatistics(t, level, this->WindowStart, this->WindowEnd);
-    gauge->InsertNextValue(in.Names[g]);
-    x->InsertNextValue(in.X[g]);
-    meanLevel->InsertNextValue(w.meanLevel);
-    meanHeight->InsertNextValue(w.meanHeight);
-    maxHeight->InsertNextValue(w.maxHeight);
-    waves->InsertNextValue(w.waves);
-    samples->InsertNextValue(w.samples);
-  }
-  stats->AddColumn(gauge);
-  stats->AddColumn(x);
-  stats->AddColumn(meanLevel);
-  stats->AddColumn(meanHeight);
-  stats->AddColumn(maxHeight);
-  stats->AddColumn(waves);
-  stats->AddColumn(samples);
+  in.WriteLevels(vtkTable::GetData(outputVector, 0));
+  in.WriteStatistics(vtkTable::GetData(outputVector, 1), this->WindowStart, this->WindowEnd);
   return 1;
 }
 
@@ -333,10 +359,5 @@ void vtkSPHWaveGauge::PrintSelf(ostream& os, vtkIndent indent)
   os << "\n" << indent << "ComputeOverAllTimeSteps: " << this->ComputeOverAllTimeSteps << "\n";
   os << indent << "Window: " << this->WindowStart << " " << this->WindowEnd << "\n";
   os << indent << "LevelZ: " << this->LevelZMin << " " << this->LevelZMax << "\n";
-  os << indent << "DensityArrayName: " << (this->DensityArrayName ? this->DensityArrayName : "") << "\n";
-  os << indent << "TypeArrayName: " << (this->TypeArrayName ? this->TypeArrayName : "") << "\n";
-  os << indent << "FluidType: " << this->FluidType << "\n";
-  os << indent << "SmoothingLength: " << this->SmoothingLength << "\n";
-  os << indent << "ParticleMass: " << this->ParticleMass << "\n";
-  os << indent << "Kernel: " << this->Kernel << "\n";
+  os << indent << "PressureArrayName: " << (this->PressureArrayName ? this->PressureArrayName : "") << "\n";
 }

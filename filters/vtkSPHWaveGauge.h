@@ -26,24 +26,24 @@
  * columns gauge, x, mean_level, mean_height (mean crest-to-trough height), max_height,
  * waves, samples.
  *
- * Array names, the fluid Type value and the SPH constants are settable so that other
- * codes' particles work (DualSPHysics: Rhop, Type with fluid = 3, SmoothingLength and
- * ParticleMass given). Constants left at 0 come from the input's field data.
+ * Array names, the fluid Type value and the SPH constants: vtkSPHParticleFilter.
  */
 
 #ifndef vtkSPHWaveGauge_h
 #define vtkSPHWaveGauge_h
 
 #include "SPHFlumeFiltersModule.h" // for export macro
-#include "vtkTableAlgorithm.h"
+#include "vtkSPHParticleFilter.h"
 
 #include <memory> // for std::unique_ptr
 
-class SPHFLUMEFILTERS_EXPORT vtkSPHWaveGauge : public vtkTableAlgorithm
+class vtkTable;
+
+class SPHFLUMEFILTERS_EXPORT vtkSPHWaveGauge : public vtkSPHParticleFilter
 {
 public:
   static vtkSPHWaveGauge* New();
-  vtkTypeMacro(vtkSPHWaveGauge, vtkTableAlgorithm);
+  vtkTypeMacro(vtkSPHWaveGauge, vtkSPHParticleFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -112,43 +112,25 @@ public:
 
   ///@{
   /**
-   * Point arrays: density (kg/m^3), particle type and pressure (Pa, for probes only).
-   * Defaults Density, Type, Pressure.
+   * Point array with the pressure (Pa), for probes only. Default Pressure.
    */
-  vtkSetStringMacro(DensityArrayName);
-  vtkGetStringMacro(DensityArrayName);
-  vtkSetStringMacro(TypeArrayName);
-  vtkGetStringMacro(TypeArrayName);
   vtkSetStringMacro(PressureArrayName);
   vtkGetStringMacro(PressureArrayName);
   ///@}
 
   ///@{
   /**
-   * The Type value of fluid particles (sph-flume 0, DualSPHysics PartVTK 3).
+   * Output 0, the levels, or 1, the wave statistics.
    */
-  vtkSetMacro(FluidType, int);
-  vtkGetMacro(FluidType, int);
-  ///@}
-
-  ///@{
-  /**
-   * SPH constants; 0 takes them from the input's field data. Kernel: 0 from the data
-   * (else Wendland C2), 1 Wendland C2, 2 cubic spline.
-   */
-  vtkSetMacro(SmoothingLength, double);
-  vtkGetMacro(SmoothingLength, double);
-  vtkSetMacro(ParticleMass, double);
-  vtkGetMacro(ParticleMass, double);
-  vtkSetClampMacro(Kernel, int, 0, 2);
-  vtkGetMacro(Kernel, int);
+  vtkTable* GetOutput() { return this->GetOutput(0); }
+  vtkTable* GetOutput(int port);
   ///@}
 
 protected:
   vtkSPHWaveGauge();
   ~vtkSPHWaveGauge() override;
 
-  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -160,17 +142,14 @@ protected:
   double WindowEnd;
   double LevelZMin;
   double LevelZMax;
-  char* DensityArrayName;
-  char* TypeArrayName;
   char* PressureArrayName;
-  int FluidType;
-  double SmoothingLength;
-  double ParticleMass;
-  int Kernel;
 
 private:
   vtkSPHWaveGauge(const vtkSPHWaveGauge&) = delete;
   void operator=(const vtkSPHWaveGauge&) = delete;
+
+  // Ends a walk over the time steps, finished or failed.
+  void StopWalk(vtkInformation* request);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;
