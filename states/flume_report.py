@@ -47,15 +47,49 @@ def parse():
     return p.parse_args()
 
 
+def read_scene(scene):
+    with open(os.path.join(SCENES, scene + ".json")) as f:
+        return json.load(f)
+
+
+def piston_index(spec):
+    """The index in solids of the piston: the one solid with a motion."""
+    moving = [i for i, s in enumerate(spec["solids"]) if "motion" in s]
+    if len(moving) != 1:
+        sys.exit("flume_report: the scene %s has %d moving solids; the study needs one piston" % (spec["name"], len(moving)))
+    return moving[0]
+
+
+def still_water_level(spec):
+    """The top of the water at rest (m above the bed at z = 0)."""
+    return max(f["box"]["max"][1] for f in spec["fluid"])
+
+
+def gauge_x(spec, name):
+    return next(g["x"] for g in spec["gauges"] if g["name"] == name)
+
+
+def places(spec):
+    """Where the report's gauges stand, in words, from the scene."""
+    k = piston_index(spec)
+    face = spec["solids"][k]["box"]["max"][0]  # the piston's rest face, towards the water
+    rows = [x for bw in spec.get("breakwaters", []) for x in bw["rows"]]
+    x_in, x_out = gauge_x(spec, "input"), gauge_x(spec, "transmitted")
+    mf = ", ".join("%g" % gauge_x(spec, n) for n in ("mf1", "mf2", "mf3"))
+    behind = ", %g m behind the downstream row" % (x_out - max(rows)) if rows else ""
+    return {"input": "x = %g m (%g m in front of the piston)" % (x_in, x_in - face),
+            "transmitted": "x = %g m%s" % (x_out, behind), "mf": "x = %s m" % mf}
+
+
 def scene_overrides(a, scene, variant):
     sets = list(a.set)
-    # The piston (solids.1, rest face at x = 2 m) must be at least 2h thick; the scenes make it
-    # 0.25 m, enough down to dp = 0.0625 m at h = 2 dp.
-    with open(os.path.join(SCENES, scene + ".json")) as f:
-        spec = json.load(f)
-    piston = spec["solids"][1]["box"]
+    # The piston must be at least 2h thick; the scenes make it 0.25 m, enough down to
+    # dp = 0.0625 m at h = 2 dp. It keeps its rest face (box max x).
+    spec = read_scene(scene)
+    k = piston_index(spec)
+    piston = spec["solids"][k]["box"]
     thickness = max(piston["max"][0] - piston["min"][0], 2 * spec["physics"]["h_over_dp"] * a.dp)
-    sets.append("solids.1.box.min=[%g,%g]" % (piston["max"][0] - thickness, piston["min"][1]))
+    sets.append("solids.%d.box.min=[%g,%g]" % (k, piston["max"][0] - thickness, piston["min"][1]))
     if variant:
         # Plates must be at least 2 dp thick to be watertight on the lattice; face probes at
         # least dp apart.
@@ -97,13 +131,16 @@ def plots(a, results):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    # The gauges stand at the same places in every scene of the study; a breakwater scene
+    # also knows the rows.
+    where = places(read_scene(next((s for s, r in results.items() if r["variant"]), next(iter(results)))))
     fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
     for name, r in results.items():
         g = r["gauges"]
         axes[0].plot(g["time"], g["input"], label=name)
         axes[1].plot(g["time"], g["transmitted"], label=name)
-    axes[0].set_title("input hydrograph, x = 6 m (4 m in front of the piston)")
-    axes[1].set_title("output hydrograph, x = 54 m (10 m behind the downstream row)")
+    axes[0].set_title("input hydrograph, " + where["input"])
+    axes[1].set_title("output hydrograph, " + where["transmitted"])
     for ax in axes:
         ax.set_ylabel("water level (m above the bed)")
         ax.grid(True)
@@ -141,11 +178,6 @@ def plots(a, results):
             f.write("\n".join(csv_rows) + "\n")
 
 
-def quick_scene_dp(scene):
-    with open(os.path.join(SCENES, scene + ".json")) as f:
-        return float(json.load(f)["dp"])
-
-
 def quick(a):
     """Each variant in its compact flume at the scene's own dp, Kt from the incident wave in the same run."""
     a.end_time, a.window = 22.0, [14.0, 22.0]
@@ -153,12 +185,13 @@ def quick(a):
     lines = []
     for v in a.variants:
         scene = "breakwater_%s_quick" % v
-        a.dp = quick_scene_dp(scene)
+        spec = read_scene(scene)
+        a.dp, still, where = float(spec["dp"]), still_water_level(spec), places(spec)
         out, wall = run_scene(a, scene, v)
         stats = analyze(a, out, scene)
         c, refl = stats["columns"], stats["reflection"]
         kt = c["transmitted"]["mean_height"] / refl["incident_height"]
-        runup = c["runup_%s_row1" % v]["max"] - 6.0
+        runup = c["runup_%s_row1" % v]["max"] - still
         lines += ["# Variant %s, quick look (compact flume, dp = %g m, 22 s)" % (v, a.dp), "",
                   "| incident H_I (m) | reflected H_R (m) | Kr | transmitted H_t (m) | Kt = H_t/H_I | max transmitted H (m) "
                   "| paper (m) | run-up H_P (m) | wall s |", "|---|---|---|---|---|---|---|---|---|",
@@ -166,10 +199,10 @@ def quick(a):
                       refl["incident_height"], refl["reflected_height"], refl["coefficient"],
                       c["transmitted"]["mean_height"], kt, c["transmitted"]["max_height"], PAPER_MAX_TRANSMITTED[v], runup,
                       wall), "",
-                  "Statistics over t = 14-22 s. H_I and H_R from gauges mf1-mf3 (x = 8, 10.3, 14.9 m) by Mansard & Funke; "
-                  "H_t at x = 32 m, 10 m behind the downstream row. Run-up: highest level 2h upstream of the upstream row, "
-                  "above 6 m. The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
-                  "--quick.", "",
+                  "Statistics over t = 14-22 s. H_I and H_R from gauges mf1-mf3 (%s) by Mansard & Funke; "
+                  "H_t at %s. Run-up: highest level 2h upstream of the upstream row, "
+                  "above %g m. The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
+                  "--quick." % (where["mf"], where["transmitted"], still), "",
                   "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out),
                   ""]
         for t in (14, 16, 18):
@@ -198,6 +231,8 @@ def main():
         results[scene] = {"variant": variant, "out": out, "wall": wall, "stats": stats, "summary": summary,
                           "gauges": columns(os.path.join(out, "gauges.csv"))}
     empty = results["flume_empty"]["stats"]["columns"]["transmitted"]["mean_height"]
+    spec = read_scene("flume_empty")
+    still, where = still_water_level(spec), places(spec)
     lines = ["# Breakwater study: transmission through two rows of plates", "",
              "dp = %g m, %g s simulated, statistics over t = %g-%g s (zero up-crossing, mean crest-to-trough)."
              % (a.dp, a.end_time, a.window[0], a.window[1]), "",
@@ -209,7 +244,7 @@ def main():
         ht = c["transmitted"]["mean_height"]
         kt = ht / empty if (ht and empty) else float("nan")
         runup = c.get("runup_%s_row1" % r["variant"], {}).get("max")
-        runup_text = "%.2f" % (runup - 6.0) if runup is not None else "-"
+        runup_text = "%.2f" % (runup - still) if runup is not None else "-"
         r["kt"] = kt
         lines.append("| %s | %d | %s | %.0f | %.2f | %.2f | %.2f | %.2f | %s | %s | %.2f |" % (
             scene, r["summary"].get("particles", 0), r["summary"].get("backend", "?"), r["wall"], c["L1"]["mean_height"] or 0,
@@ -217,8 +252,8 @@ def main():
             r["stats"]["reflection"]["coefficient"]))
     lines += ["", "Kt = H_t / H_empty: the transmitted height divided by the height at the same gauge in the empty flume "
               "(same dp, same run), so numerical damping along the flume cancels. Run-up H_P: the highest water level 2h "
-              "upstream of the upstream row, above still water (6 m). Kr: reflection coefficient from gauges mf1-mf3 "
-              "(x = 30, 32.3, 36.9 m; Mansard & Funke 1980).", "",
+              "upstream of the upstream row, above still water (%g m). Kr: reflection coefficient from gauges mf1-mf3 "
+              "(%s; Mansard & Funke 1980)." % (still, where["mf"]), "",
               "![hydrographs](hydrographs.png)", ""]
     plots(a, results)
     for v in a.variants:
