@@ -10,7 +10,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <sstream>
@@ -55,11 +54,8 @@ class CudaBackend final : public Backend<2> {
     // The backend's own grid (device_grid.hpp): cells larger than the configuration's by a
     // margin, so that one sort serves several steps; the corrector flags any particle that
     // strays too far from the cell it was binned into, and the next beginStep() sorts again.
-    const char* everyStep = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
-    sortEveryStep_ = everyStep && std::string(everyStep) == "1";
-    const char* marginText = std::getenv("SPHFLUME_CUDA_SORT_MARGIN");
-    const float margin = marginText ? float(std::atof(marginText)) : kSortMargin;
-    const GridChoice gc = makeDeviceGrid(cfg_.grid, cfg_.physics.h, margin);
+    sortEveryStep_ = cfg_.cuda.sortEveryStep;
+    const GridChoice gc = makeDeviceGrid(cfg_.grid, cfg_.physics.h, cfg_.cuda.sortMargin);
     grid_ = gc.grid;
     keepMargin_ = gc.keepMargin;
     if (!(keepMargin_ > 0.f)) sortEveryStep_ = true;

@@ -12,10 +12,6 @@ namespace sph::cuda {
 #endif
 constexpr int kSplitX = SPHFLUME_SPLIT_X;
 
-// Extra cell height, as a fraction of 2h, bought to sort only every few steps
-// (SPHFLUME_CUDA_SORT_MARGIN overrides it; SPHFLUME_CUDA_SORT_EVERY_STEP=1 sorts every step).
-constexpr float kSortMargin = 0.05f;
-
 // Cells L = 2h (1 + skin + margin) high in z and L / kSplitX wide in x, numbered x fastest like
 // CellGrid. The stencil is 2 kSplitX + 1 cells in x by 3 in z, so it still reaches L around a
 // particle in each direction, but covers (2 kSplitX + 1) / (3 kSplitX) of the 3x3 stencil's

@@ -92,6 +92,7 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   fluidCount_ = particles_.countOfType(kParticleFluid);
   initialVolume_ = fluidVolume();
   config_ = backendConfig(scene_, constants_, particles_);
+  config_.cuda = choice.cuda;
   backend_ = makeBackend(choice, config_, backendReason_);
   backend_->upload(particles_);
   samples_.columns.push_back("time");

@@ -34,6 +34,15 @@ long advanceSteps(sph::Simulation& sim, long n, double dtGuess) {
   return sim.steps() - s0;
 }
 
+// The CUDA tuning to time, from the environment, so that bench_gpu_device.sh compares
+// variants on one machine: SPHFLUME_CUDA_SORT_EVERY_STEP=1, SPHFLUME_CUDA_SORT_MARGIN=0.1.
+sph::CudaOptions cudaOptionsFromEnvironment() {
+  sph::CudaOptions o;
+  if (const char* every = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP")) o.sortEveryStep = std::string(every) == "1";
+  if (const char* margin = std::getenv("SPHFLUME_CUDA_SORT_MARGIN")) o.sortMargin = float(std::atof(margin));
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,7 +79,7 @@ int main(int argc, char** argv) {
                                             sph::parseOverride("physics.h_over_dp=1.4142135623730951"),
                                             sph::parseOverride("physics.delta_sph.enabled=true"), sph::parseOverride("run.end_time=100"),
                                             sph::parseOverride("run.gauge_interval=100"), sph::parseOverride("run.output_interval=100")});
-      sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0});
+      sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0, cudaOptionsFromEnvironment()});
       const double setup = now() - t0;
       const double n = double(sim.particleCount());
       const long want = std::max(60L, std::min(1000L, long(3e8 / n)));

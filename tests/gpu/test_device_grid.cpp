@@ -7,6 +7,7 @@
 #include <random>
 
 #include "device_grid.hpp"
+#include "sphflume/backend.hpp"
 #include "sphflume/kernels.hpp"
 
 namespace {
@@ -40,7 +41,7 @@ bool inStencil(const DeviceGrid& g, float xi, float zi, unsigned cellJ) {
 // must see j's binned cell in its stencil. Returns the number of misses.
 long misses(float keepMargin, long trials, unsigned seed, long* kept) {
   const float h = 0.01f;
-  const GridChoice gc = makeDeviceGrid(configGrid(h), h, kSortMargin);
+  const GridChoice gc = makeDeviceGrid(configGrid(h), h, CudaOptions{}.sortMargin);
   const DeviceGrid& g = gc.grid;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> ux(0.05f, 1.55f), uz(0.05f, 0.75f), u01(0.f, 1.f), stray(-0.4f * h, 0.4f * h);
@@ -70,7 +71,7 @@ long misses(float keepMargin, long trials, unsigned seed, long* kept) {
 // support in the same direction.
 long worstCaseMisses(float keep, float halfStep) {
   const float h = 0.01f;
-  const DeviceGrid g = makeDeviceGrid(configGrid(h), h, kSortMargin).grid;
+  const DeviceGrid g = makeDeviceGrid(configGrid(h), h, CudaOptions{}.sortMargin).grid;
   long miss = 0;
   for (int cz = 2; cz < g.nz - 3; ++cz)
     for (int cx = 4; cx < g.nx - 5; cx += 3) {
@@ -95,7 +96,7 @@ long worstCaseMisses(float keep, float halfStep) {
 
 TEST(DeviceGrid, WorstCaseStrayIsStillFound) {
   const float h = 0.01f;
-  const GridChoice gc = makeDeviceGrid(configGrid(h), h, kSortMargin);
+  const GridChoice gc = makeDeviceGrid(configGrid(h), h, CudaOptions{}.sortMargin);
   // The half step the host allows (dt |v| <= 2h skin), plus the third kept for moving walls.
   EXPECT_EQ(worstCaseMisses(gc.keepMargin, 1.5f * h * kNeighbourSkin), 0);
   // Sharp: a check looser by 0.1 h than the backend's misses neighbours.
@@ -104,7 +105,7 @@ TEST(DeviceGrid, WorstCaseStrayIsStillFound) {
 
 TEST(DeviceGrid, SortSkippingNeverLosesANeighbour) {
   const float h = 0.01f;
-  const GridChoice gc = makeDeviceGrid(configGrid(h), h, kSortMargin);
+  const GridChoice gc = makeDeviceGrid(configGrid(h), h, CudaOptions{}.sortMargin);
   ASSERT_GT(gc.keepMargin, 0.f);
   // Same reach as the 3x3 stencil of cells L: kSplitX cells of L / kSplitX.
   EXPECT_NEAR(gc.grid.cellX * kSplitX, gc.grid.cellZ, 1e-7f);
@@ -121,7 +122,7 @@ TEST(DeviceGrid, TheCheckIsWhatKeepsItCorrect) {
 
 TEST(DeviceGrid, CellsAndStencilRowsLikeCellGrid) {
   const float h = 0.01f;
-  const DeviceGrid g = makeDeviceGrid(configGrid(h), h, kSortMargin).grid;
+  const DeviceGrid g = makeDeviceGrid(configGrid(h), h, CudaOptions{}.sortMargin).grid;
   // x fastest; clamped outside; stencil rows clamped at the grid's edges.
   EXPECT_EQ(g.cellOf(g.ox + 0.5f * g.cellX, g.oz + 1.5f * g.cellZ), unsigned(g.nx));
   EXPECT_EQ(g.cellOf(-10.f, -10.f), 0u);

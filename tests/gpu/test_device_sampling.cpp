@@ -35,7 +35,7 @@ TEST(DeviceSampling, GaugesAndProbesMatchGaugeIndexAfterParticlesStray) {
   const Scene sc = readScene(std::string(SPHFLUME_SCENES) + "/breakwater_B_quick.json");
   const GeneratedScene g = generateParticles(sc);
   const BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
-  const GridChoice gc = makeDeviceGrid(cfg.grid, cfg.physics.h, kSortMargin);
+  const GridChoice gc = makeDeviceGrid(cfg.grid, cfg.physics.h, cfg.cuda.sortMargin);
   const ParticleSet<2>& ps0 = g.particles;
   const size_t n = ps0.size();
 

@@ -26,7 +26,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 
@@ -73,11 +72,10 @@ double relDiff(double a, double b) { return std::fabs(a - b) / std::max({std::fa
 // sideways with x(t) = A sin(w t). Checks every step's maxima and pair count, and the state.
 void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEveryStep = false) {
   GeneratedScene g = generateParticles(sc);
-  const BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
+  BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
+  cfg.cuda.sortEveryStep = sortEveryStep;
   auto cpu = makeCpuBackend<2>(cfg, 0);
-  if (sortEveryStep) setenv("SPHFLUME_CUDA_SORT_EVERY_STEP", "1", 1);
   auto gpu = makeCudaBackend(cfg);
-  unsetenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
   cpu->upload(g.particles);
   gpu->upload(g.particles);
   const double h = g.constants.h, c0 = g.constants.c0, cfl = sc.physics.cfl, w = 2 * kPi * 2.0;

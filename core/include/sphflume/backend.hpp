@@ -15,6 +15,13 @@
 
 namespace sph {
 
+// Tuning of the CUDA backend (the CPU backend has none): its cells are higher than the kernel
+// support by a margin, so that one cell sort serves several steps.
+struct CudaOptions {
+  float sortMargin = 0.05f;    // the extra cell height, a fraction of 2h
+  bool sortEveryStep = false;  // sort before every step anyway (for comparing the two)
+};
+
 template <int D>
 struct BackendConfig {
   PhysicsParams<D> physics;
@@ -26,6 +33,7 @@ struct BackendConfig {
   CellGrid<D> grid;
   Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
   float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)
+  CudaOptions cuda;
 };
 
 // Rigid prescribed motion of one part: displacement from its pose at the start of the time

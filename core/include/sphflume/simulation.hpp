@@ -29,6 +29,7 @@ struct Progress {
 struct BackendChoice {
   std::string request = "auto";  // cpu | cuda | auto
   int threads = 0;               // CPU threads; 0 = all
+  CudaOptions cuda;              // the CUDA backend's tuning
 };
 
 // Where a run's time went (sphflume run --profile): the backend's phases and the simulation's
