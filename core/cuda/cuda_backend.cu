@@ -18,6 +18,7 @@
 
 #include "cuda_check.cuh"
 #include "cuda_kernels.cuh"
+#include "cuda_memory.cuh"
 #include "sphflume/feature_dispatch.hpp"
 #include "cuda_profile.hpp"
 #include "cuda_sampling.cuh"
@@ -47,7 +48,7 @@ class CudaBackend final : public Backend<2> {
       << (prop.totalGlobalMem >> 20) << " MiB, driver CUDA " << versionText(drv) << ")";
     device_ = s.str();
     SPH_CUDA_CHECK(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking));
-    SPH_CUDA_CHECK(cudaMallocHost(&hostMax_, sizeof(DeviceMaxima)));
+    SPH_CUDA_CHECK(hostMax_.allocate(1));
     std::memset(hostMax_, 0, sizeof(DeviceMaxima));
     for (cudaEvent_t& e : ev_) SPH_CUDA_CHECK(cudaEventCreate(&e));
     SPH_CUDA_CHECK(cudaEventCreateWithFlags(&done_, cudaEventDisableTiming));
@@ -66,11 +67,8 @@ class CudaBackend final : public Backend<2> {
 
   ~CudaBackend() override {
     // No throwing here: a destructor may run while an earlier CUDA error unwinds.
-    freeBuffers();
     for (cudaEvent_t e : ev_) cudaEventDestroy(e);
     cudaEventDestroy(done_);
-    if (hostMax_) cudaFreeHost(hostMax_);
-    if (hostMotion_) cudaFreeHost(hostMotion_);
     if (stream_) cudaStreamDestroy(stream_);
   }
 
@@ -95,11 +93,11 @@ class CudaBackend final : public Backend<2> {
       id[i] = unsigned(i);
     }
     static_assert(sizeof(Vec<2>) == sizeof(float2), "Vec<2> must be two packed floats");
-    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.pos, ps.pos.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
-    if (ghost_) SPH_CUDA_CHECK(cudaMemcpyAsync(ghost_, ps.ghost.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.pos, ps.pos.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    if (b_.ghost) SPH_CUDA_CHECK(cudaMemcpyAsync(b_.ghost, ps.ghost.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     lastEval_ = 0;
     needSort_ = true;
@@ -111,9 +109,9 @@ class CudaBackend final : public Backend<2> {
     std::vector<float4> vrp(n_);
     std::vector<unsigned> id(n_);
     if (n_ > 0) {
-      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), s_.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), s_.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(id.data(), s_.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), b_.s.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), b_.s.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(id.data(), b_.s.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
     }
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     for (int k = 0; k < n_; ++k) {
@@ -134,10 +132,10 @@ class CudaBackend final : public Backend<2> {
     out.ids.resize(n_);
     out.sortCells.assign(sortsNext ? 0 : n_, 0u);
     if (n_ > 0) {
-      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), s_.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), s_.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(meta.data(), s_.meta, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(out.ids.data(), s_.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), b_.s.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), b_.s.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(meta.data(), b_.s.meta, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(out.ids.data(), b_.s.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
       if (!sortsNext)
         SPH_CUDA_CHECK(cudaMemcpyAsync(out.sortCells.data(), binCell_, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
     }
@@ -154,25 +152,16 @@ class CudaBackend final : public Backend<2> {
 
   void uploadOrdered(const OrderedParticles<2>& in) override {
     upload(in.set);
-    SPH_CUDA_CHECK(cudaMemcpyAsync(s_.id, in.ids.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.id, in.ids.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
     if (n_ > 0 && in.sortCells.size() == size_t(n_)) {
       // A gather in the stored order rebuilds the last sort's cell starts and P/rho^2, as the
       // sort that made the order left them.
       std::vector<unsigned> identity(n_);
       std::iota(identity.begin(), identity.end(), 0u);
-      SPH_CUDA_CHECK(cudaMemcpyAsync(keys_[0], in.sortCells.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
-      SPH_CUDA_CHECK(cudaMemcpyAsync(vals_[0], identity.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
-      SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
-      gatherKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, numCells_, keys_[0], vals_[0], s_.pos, s_.vrp, s_.meta, s_.id, star_.pos,
-                                                          star_.vrp, metaAlt_, idAlt_, cellStart_, cfg_.physics.rho0, cfg_.physics.B,
-                                                          cfg_.rhoMin, cfg_.rhoMax, dMax_);
-      SPH_CUDA_CHECK_LAUNCH("gatherKernel");
-      std::swap(s_.pos, star_.pos);
-      std::swap(s_.vrp, star_.vrp);
-      std::swap(s_.meta, metaAlt_);
-      std::swap(s_.id, idAlt_);
-      binCell_ = keys_[0];
-      needSort_ = false;
+      SPH_CUDA_CHECK(cudaMemcpyAsync(b_.keys[0], in.sortCells.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(b_.vals[0], identity.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
+      SPH_CUDA_CHECK(cudaMemsetAsync(b_.dMax, 0, sizeof(DeviceMaxima), stream_));
+      gather(b_.keys[0], b_.vals[0]);
       hostMax_->needSort = 0u;
       lastEval_ = 2;  // as after a step: the next beginStep() sorts only if a particle strays
       countFresh_ = true;
@@ -187,13 +176,13 @@ class CudaBackend final : public Backend<2> {
     // Steps without a sort need no pass before the first evaluation: the last corrector
     // already computed P/rho^2 and checked the state (its faults are kept, not cleared).
     const bool sort = orderStale() || sortEveryStep_;
-    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sort ? sizeof(DeviceMaxima) : offsetof(DeviceMaxima, binFault), stream_));
+    SPH_CUDA_CHECK(cudaMemsetAsync(b_.dMax, 0, sort ? sizeof(DeviceMaxima) : offsetof(DeviceMaxima, binFault), stream_));
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[0], stream_));
     if (sort) sortAndGather();
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[1], stream_));
-    evaluate<false>(s_.pos, s_.vrp, 0.f);
+    evaluate<false>(b_.s.pos, b_.s.vrp, 0.f);
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[2], stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, b_.dMax, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     lastEval_ = 1;
     return maximaFromHost();
@@ -202,28 +191,35 @@ class CudaBackend final : public Backend<2> {
   // Bin, radix sort (stable, by cell) and gather into cell order; the order is then fresh.
   void sortAndGather() {
     const float2 dmin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]), dmax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
-    binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, grid_, dmin, dmax, s_.pos, s_.vrp, s_.meta, s_.id, keys_[0], vals_[0], dMax_);
+    binKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, grid_, dmin, dmax, b_.s.pos, b_.s.vrp, b_.s.meta, b_.s.id, b_.keys[0],
+                                                     b_.vals[0], b_.dMax);
     SPH_CUDA_CHECK_LAUNCH("binKernel");
-    cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
+    cub::DoubleBuffer<unsigned> keys(b_.keys[0], b_.keys[1]), vals(b_.vals[0], b_.vals[1]);
     size_t bytes = sortTempBytes_;
-    SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(sortTemp_, bytes, keys, vals, n_, 0, keyBits_, stream_));
-    // Gather the state into the predicted-state buffers (free at this point), then swap.
-    gatherKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, numCells_, keys.Current(), vals.Current(), s_.pos, s_.vrp, s_.meta, s_.id,
-                                                        star_.pos, star_.vrp, metaAlt_, idAlt_, cellStart_, cfg_.physics.rho0,
-                                                        cfg_.physics.B, cfg_.rhoMin, cfg_.rhoMax, dMax_);
-    SPH_CUDA_CHECK_LAUNCH("gatherKernel");
-    if (ghost_) {
-      gatherGhostKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), ghost_, ghostAlt_);
+    SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(b_.sortTemp, bytes, keys, vals, n_, 0, keyBits_, stream_));
+    gather(keys.Current(), vals.Current());
+    if (b_.ghost) {
+      gatherGhostKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), b_.ghost, b_.ghostAlt);
       SPH_CUDA_CHECK_LAUNCH("gatherGhostKernel");
-      std::swap(ghost_, ghostAlt_);
+      std::swap(b_.ghost, b_.ghostAlt);
     }
-    std::swap(s_.pos, star_.pos);
-    std::swap(s_.vrp, star_.vrp);
-    std::swap(s_.meta, metaAlt_);
-    std::swap(s_.id, idAlt_);
-    binCell_ = keys.Current();
-    needSort_ = false;
     ++sorts_;
+  }
+
+  // Gathers the state into the order vals gives (vals[k]: where the k-th particle comes from,
+  // keys[k]: its cell) through the predicted-state buffers, free at this point, and rebuilds
+  // the cell starts and P/rho^2; the order is then fresh.
+  void gather(const unsigned* keys, const unsigned* vals) {
+    gatherKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, numCells_, keys, vals, b_.s.pos, b_.s.vrp, b_.s.meta, b_.s.id,
+                                                        b_.star.pos, b_.star.vrp, b_.metaAlt, b_.idAlt, b_.cellStart,
+                                                        cfg_.physics.rho0, cfg_.physics.B, cfg_.rhoMin, cfg_.rhoMax, b_.dMax);
+    SPH_CUDA_CHECK_LAUNCH("gatherKernel");
+    std::swap(b_.s.pos, b_.star.pos);
+    std::swap(b_.s.vrp, b_.star.vrp);
+    std::swap(b_.s.meta, b_.metaAlt);
+    std::swap(b_.s.id, b_.idAlt);
+    binCell_ = keys;
+    needSort_ = false;
   }
 
   StepMaxima maximaFromHost() const {
@@ -255,18 +251,18 @@ class CudaBackend final : public Backend<2> {
       throw std::runtime_error("CUDA backend: finishStep needs one motion per part (" + std::to_string(parts_) + ")");
     // The pinned staging area is free again: the last copy out of it finished before the
     // maxima copy of beginStep() completed.
-    std::memcpy(hostMotion_, toHalf.data(), sizeof(PartMotion<2>) * parts_);
-    std::memcpy(hostMotion_ + parts_, toEnd.data(), sizeof(PartMotion<2>) * parts_);
-    SPH_CUDA_CHECK(cudaMemcpyAsync(motion_, hostMotion_, sizeof(PartMotion<2>) * 2 * parts_, cudaMemcpyHostToDevice, stream_));
+    std::memcpy(b_.hostMotion, toHalf.data(), sizeof(PartMotion<2>) * parts_);
+    std::memcpy(b_.hostMotion + parts_, toEnd.data(), sizeof(PartMotion<2>) * parts_);
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.motion, b_.hostMotion, sizeof(PartMotion<2>) * 2 * parts_, cudaMemcpyHostToDevice, stream_));
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[3], stream_));
-    predictKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, dt, cfg_.physics.rho0, cfg_.physics.B, s_.pos, s_.vrp, s_.meta, acc_, drho_,
-                                                         motion_, star_.pos, star_.vrp, dMax_);
+    predictKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, dt, cfg_.physics.rho0, cfg_.physics.B, b_.s.pos, b_.s.vrp, b_.s.meta,
+                                                         b_.acc, b_.drho, b_.motion, b_.star.pos, b_.star.vrp, b_.dMax);
     SPH_CUDA_CHECK_LAUNCH("predictKernel");
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[4], stream_));
-    evaluate<true>(star_.pos, star_.vrp, dt);
+    evaluate<true>(b_.star.pos, b_.star.vrp, dt);
     if (cfg_.shifting) shift(dt);
     if (timing_) SPH_CUDA_CHECK(cudaEventRecord(ev_[5], stream_));
-    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, dMax_, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(hostMax_, b_.dMax, sizeof(DeviceMaxima), cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaEventRecord(done_, stream_));
     lastEval_ = 2;
     countFresh_ = false;
@@ -291,16 +287,16 @@ class CudaBackend final : public Backend<2> {
     dispatchKernel<2>(cfg_.kernel, [&](auto kernel) {
       using K = typename decltype(kernel)::type;
       const PhysicsParams<2>& p = cfg_.physics;
-      shiftKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, dt, cellStart_, s_.pos, s_.vrp,
-                                                            binCell_, keepMargin_, star_.pos, dMax_);
+      shiftKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, dt, b_.cellStart, b_.s.pos,
+                                                            b_.s.vrp, binCell_, keepMargin_, b_.star.pos, b_.dMax);
       SPH_CUDA_CHECK_LAUNCH("shiftKernel");
     });
-    std::swap(s_.pos, star_.pos);
+    std::swap(b_.s.pos, b_.star.pos);
   }
 
   void damp(float xStart, float xEnd, float strength, float dt) override {
     if (n_ == 0) return;
-    dampKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, xStart, 1.f / (xEnd - xStart), strength, dt, s_.pos, s_.vrp);
+    dampKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, xStart, 1.f / (xEnd - xStart), strength, dt, b_.s.pos, b_.s.vrp);
     SPH_CUDA_CHECK_LAUNCH("dampKernel");
   }
 
@@ -318,23 +314,24 @@ class CudaBackend final : public Backend<2> {
     in.insert(in.end(), pts.probeX.begin(), pts.probeX.end());
     in.insert(in.end(), pts.probeZ.begin(), pts.probeZ.end());
     const size_t outCount = size_t(gauges) * scan + probes;
-    if (in.size() > sampleInCap_ || outCount > sampleOutCap_) {
+    if (in.size() > b_.sampleIn.size() || outCount > b_.sampleOut.size()) {
       // A run asks the same points every time: this allocates once.
-      sampleIn_ = alloc<double>(std::max(in.size(), sampleInCap_));
-      sampleOut_ = alloc<double>(std::max(outCount, sampleOutCap_));
-      sampleInCap_ = std::max(in.size(), sampleInCap_);
-      sampleOutCap_ = std::max(outCount, sampleOutCap_);
+      const size_t inCap = std::max(in.size(), b_.sampleIn.size()), outCap = std::max(outCount, b_.sampleOut.size());
+      deviceBytes_ -= b_.sampleIn.bytes() + b_.sampleOut.bytes();
+      b_.sampleIn.reset();
+      b_.sampleOut.reset();
+      b_.sampleIn = alloc<double>(inCap);
+      b_.sampleOut = alloc<double>(outCap);
     }
-    SPH_CUDA_CHECK(cudaMemcpyAsync(sampleIn_, in.data(), sizeof(double) * in.size(), cudaMemcpyHostToDevice, stream_));
-    const DeviceState a{grid_, cellStart_, s_.pos, s_.vrp, 4.0 * cfg_.physics.h * cfg_.physics.h, cfg_.physics.mass, cfg_.physics.rho0,
-                        cfg_.physics.B};
-    if (cfg_.kernel == KernelKind::WendlandC2) {
-      launchSampling(a, WendlandC2<2>::make(cfg_.physics.h), gauges, scan, probes, pts, h);
-    } else {
-      launchSampling(a, CubicSpline<2>::make(cfg_.physics.h), gauges, scan, probes, pts, h);
-    }
+    SPH_CUDA_CHECK(cudaMemcpyAsync(b_.sampleIn, in.data(), sizeof(double) * in.size(), cudaMemcpyHostToDevice, stream_));
+    const DeviceState a{grid_, b_.cellStart, b_.s.pos, b_.s.vrp, 4.0 * cfg_.physics.h * cfg_.physics.h, cfg_.physics.mass,
+                        cfg_.physics.rho0, cfg_.physics.B};
+    dispatchKernel<2>(cfg_.kernel, [&](auto kernel) {
+      using K = typename decltype(kernel)::type;
+      launchSampling(a, K::make(cfg_.physics.h), gauges, scan, probes, pts, h);
+    });
     std::vector<double> out(outCount);
-    SPH_CUDA_CHECK(cudaMemcpyAsync(out.data(), sampleOut_, sizeof(double) * outCount, cudaMemcpyDeviceToHost, stream_));
+    SPH_CUDA_CHECK(cudaMemcpyAsync(out.data(), b_.sampleOut, sizeof(double) * outCount, cudaMemcpyDeviceToHost, stream_));
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     for (int g = 0; g < gauges; ++g) {
       LevelScan s(h);
@@ -386,36 +383,52 @@ class CudaBackend final : public Backend<2> {
   void ensureBinned() {
     if (!orderStale()) return;
     // The bin and gather kernels redo the corrector's fault checks, so clearing them is safe.
-    SPH_CUDA_CHECK(cudaMemsetAsync(dMax_, 0, sizeof(DeviceMaxima), stream_));
+    SPH_CUDA_CHECK(cudaMemsetAsync(b_.dMax, 0, sizeof(DeviceMaxima), stream_));
     sortAndGather();
   }
 
   template <class K>
   void launchSampling(const DeviceState& a, const K& kern, int gauges, int scan, int probes, const SamplePoints& pts, double h) {
     if (gauges > 0) {
-      levelProfileKernel<K><<<blocksFor(gauges * scan), kBlock, 0, stream_>>>(a, kern, gauges, scan, sampleIn_, pts.zMin, pts.zMax, h,
-                                                                             sampleOut_);
+      levelProfileKernel<K><<<blocksFor(gauges * scan), kBlock, 0, stream_>>>(a, kern, gauges, scan, b_.sampleIn, pts.zMin, pts.zMax, h,
+                                                                             b_.sampleOut);
       SPH_CUDA_CHECK_LAUNCH("levelProfileKernel");
     }
     if (probes > 0) {
-      probePressureKernel<K><<<blocksFor(probes), kBlock, 0, stream_>>>(a, kern, probes, sampleIn_ + gauges, sampleIn_ + gauges + probes,
-                                                                       sampleOut_ + size_t(gauges) * scan);
+      probePressureKernel<K><<<blocksFor(probes), kBlock, 0, stream_>>>(a, kern, probes, b_.sampleIn + gauges,
+                                                                       b_.sampleIn + gauges + probes, b_.sampleOut + size_t(gauges) * scan);
       SPH_CUDA_CHECK_LAUNCH("probePressureKernel");
     }
   }
 
   struct Arrays {
-    float2* pos = nullptr;
-    float4* vrp = nullptr;
-    unsigned* meta = nullptr;
-    unsigned* id = nullptr;
+    DeviceBuffer<float2> pos;
+    DeviceBuffer<float4> vrp;
+    DeviceBuffer<unsigned> meta, id;
+  };
+
+  // The memory of one upload, all freed by the next.
+  struct Buffers {
+    Arrays s, star;  // state at t^n and predicted state, both in cell order
+    DeviceBuffer<unsigned> metaAlt, idAlt;
+    DeviceBuffer<float2> acc;
+    DeviceBuffer<float> drho;
+    DeviceBuffer<float2> densityGradient;  // DensityDiffusion::Renormalized only
+    DeviceBuffer<float2> ghost, ghostAlt;  // to each particle's ghost node, cell order (BoundaryModel::Modified only)
+    DeviceBuffer<unsigned> keys[2], vals[2];
+    DeviceBuffer<unsigned> cellStart;
+    DeviceBuffer<unsigned char> sortTemp;
+    DeviceBuffer<DeviceMaxima> dMax;
+    DeviceBuffer<double> sampleIn, sampleOut;  // gauge and probe buffers (sample())
+    DeviceBuffer<PartMotion<2>> motion;
+    PinnedBuffer<PartMotion<2>> hostMotion;
   };
 
   template <class T>
-  T* alloc(size_t count) {
-    void* p = nullptr;
+  DeviceBuffer<T> alloc(size_t count) {
+    DeviceBuffer<T> buffer;
     const size_t bytes = std::max<size_t>(count, 1) * sizeof(T);
-    const cudaError_t e = cudaMalloc(&p, bytes);
+    const cudaError_t e = buffer.allocate(count);
     if (e != cudaSuccess) {
       cudaGetLastError();  // clear it: the backend stays usable for a smaller scene
       size_t freeB = 0, totalB = 0;
@@ -426,50 +439,41 @@ class CudaBackend final : public Backend<2> {
         << ", " << cudaGetErrorString(e) << "). Use a coarser dp or --backend cpu";
       throw OutOfDeviceMemory(s.str());
     }
-    buffers_.push_back(p);
     deviceBytes_ += bytes;
-    return static_cast<T*>(p);
+    return buffer;
   }
 
   void allocate() {
     const size_t n = size_t(n_);
-    s_.pos = alloc<float2>(n);
-    s_.vrp = alloc<float4>(n);
-    s_.meta = alloc<unsigned>(n);
-    s_.id = alloc<unsigned>(n);
-    star_.pos = alloc<float2>(n);
-    star_.vrp = alloc<float4>(n);
-    metaAlt_ = alloc<unsigned>(n);
-    idAlt_ = alloc<unsigned>(n);
-    acc_ = alloc<float2>(n);
-    drho_ = alloc<float>(n);
-    if (cfg_.diffusion == DensityDiffusion::Renormalized) densityGradient_ = alloc<float2>(n);
-    if (cfg_.boundary == BoundaryModel::Modified) ghost_ = alloc<float2>(n), ghostAlt_ = alloc<float2>(n);
+    b_.s.pos = alloc<float2>(n);
+    b_.s.vrp = alloc<float4>(n);
+    b_.s.meta = alloc<unsigned>(n);
+    b_.s.id = alloc<unsigned>(n);
+    b_.star.pos = alloc<float2>(n);
+    b_.star.vrp = alloc<float4>(n);
+    b_.metaAlt = alloc<unsigned>(n);
+    b_.idAlt = alloc<unsigned>(n);
+    b_.acc = alloc<float2>(n);
+    b_.drho = alloc<float>(n);
+    if (cfg_.diffusion == DensityDiffusion::Renormalized) b_.densityGradient = alloc<float2>(n);
+    if (cfg_.boundary == BoundaryModel::Modified) b_.ghost = alloc<float2>(n), b_.ghostAlt = alloc<float2>(n);
     for (int b = 0; b < 2; ++b) {
-      keys_[b] = alloc<unsigned>(n);
-      vals_[b] = alloc<unsigned>(n);
+      b_.keys[b] = alloc<unsigned>(n);
+      b_.vals[b] = alloc<unsigned>(n);
     }
-    cellStart_ = alloc<unsigned>(size_t(numCells_) + 1);
-    dMax_ = alloc<DeviceMaxima>(1);
-    motion_ = alloc<PartMotion<2>>(2 * parts_);
-    SPH_CUDA_CHECK(cudaMallocHost(&hostMotion_, sizeof(PartMotion<2>) * 2 * parts_));
-    cub::DoubleBuffer<unsigned> keys(keys_[0], keys_[1]), vals(vals_[0], vals_[1]);
+    b_.cellStart = alloc<unsigned>(size_t(numCells_) + 1);
+    b_.dMax = alloc<DeviceMaxima>(1);
+    b_.motion = alloc<PartMotion<2>>(2 * parts_);
+    SPH_CUDA_CHECK(b_.hostMotion.allocate(2 * parts_));
+    cub::DoubleBuffer<unsigned> keys(b_.keys[0], b_.keys[1]), vals(b_.vals[0], b_.vals[1]);
     sortTempBytes_ = 0;
     SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(nullptr, sortTempBytes_, keys, vals, n_, 0, keyBits_, stream_));
-    sortTemp_ = alloc<unsigned char>(sortTempBytes_);
+    b_.sortTemp = alloc<unsigned char>(sortTempBytes_);
   }
 
   void freeBuffers() {
-    for (void* p : buffers_) cudaFree(p);
-    buffers_.clear();
+    b_ = Buffers{};
     deviceBytes_ = 0;
-    if (hostMotion_) cudaFreeHost(hostMotion_);
-    hostMotion_ = nullptr;
-    s_ = Arrays{};
-    star_ = Arrays{};
-    ghost_ = ghostAlt_ = nullptr;
-    sampleIn_ = sampleOut_ = nullptr;
-    sampleInCap_ = sampleOutCap_ = 0;
   }
 
   // mDBC's wall densities (ghostDensityKernel) are written into vrp before the evaluation reads it.
@@ -478,9 +482,9 @@ class CudaBackend final : public Backend<2> {
     dispatchFeatures<2>(cfg_.kernel, cfg_.diffusion, cfg_.viscosity, [&](auto kernel, auto diffusion, auto viscosity) {
       using K = typename decltype(kernel)::type;
       const PhysicsParams<2>& p = cfg_.physics;
-      if (ghost_) {
-        ghostDensityKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, cellStart_, pos, s_.meta,
-                                                                     ghost_, vrp);
+      if (b_.ghost) {
+        ghostDensityKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, b_.cellStart, pos,
+                                                                     b_.s.meta, b_.ghost, vrp);
         SPH_CUDA_CHECK_LAUNCH("ghostDensityKernel");
       }
       launch<K, decltype(diffusion)::value, decltype(viscosity)::value, Second>(pos, vrp, dt);
@@ -495,30 +499,31 @@ class CudaBackend final : public Backend<2> {
     a.support2 = 4.f * p.h * p.h;
     a.grid = grid_;
     a.phys = p;
-    a.cellStart = cellStart_;
-    a.ghost = ghost_;
+    a.cellStart = b_.cellStart;
+    a.ghost = b_.ghost;
     a.pos = pos;
     a.vrp = vrp;
     if (M == DensityDiffusion::Renormalized) {
-      densityGradientKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, a.kern, a.support2, grid_, p, cellStart_, pos, vrp, densityGradient_);
+      densityGradientKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, a.kern, a.support2, grid_, p, b_.cellStart, pos, vrp,
+                                                                        b_.densityGradient);
       SPH_CUDA_CHECK_LAUNCH("densityGradientKernel");
-      a.densityGradient = densityGradient_;
+      a.densityGradient = b_.densityGradient;
     }
-    a.acc = acc_;
-    a.drho = drho_;
-    a.statePos = s_.pos;
-    a.stateVrp = s_.vrp;
-    a.meta = s_.meta;
-    a.toEnd = motion_ + parts_;
+    a.acc = b_.acc;
+    a.drho = b_.drho;
+    a.statePos = b_.s.pos;
+    a.stateVrp = b_.s.vrp;
+    a.meta = b_.s.meta;
+    a.toEnd = b_.motion + parts_;
     a.dt = dt;
     a.binCell = binCell_;
     a.keepMargin = keepMargin_;
-    a.id = s_.id;
+    a.id = b_.s.id;
     a.domainMin = make_float2(cfg_.domainMin[0], cfg_.domainMin[1]);
     a.domainMax = make_float2(cfg_.domainMax[0], cfg_.domainMax[1]);
     a.rhoMin = cfg_.rhoMin;
     a.rhoMax = cfg_.rhoMax;
-    a.maxima = dMax_;
+    a.maxima = b_.dMax;
     interactKernel<K, M, V, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
     SPH_CUDA_CHECK_LAUNCH("interactKernel");
   }
@@ -534,24 +539,9 @@ class CudaBackend final : public Backend<2> {
   int n_ = 0;
   size_t parts_ = 1;
   int numCells_ = 0, keyBits_ = 1;
-  Arrays s_, star_;  // state at t^n and predicted state, both in cell order
-  unsigned *metaAlt_ = nullptr, *idAlt_ = nullptr;
-  float2* acc_ = nullptr;
-  float* drho_ = nullptr;
-  float2* densityGradient_ = nullptr;  // DensityDiffusion::Renormalized only
-  float2 *ghost_ = nullptr, *ghostAlt_ = nullptr;  // to each particle's ghost node, cell order (BoundaryModel::Modified only)
-  unsigned* keys_[2] = {nullptr, nullptr};
-  unsigned* vals_[2] = {nullptr, nullptr};
-  unsigned* cellStart_ = nullptr;
-  void* sortTemp_ = nullptr;
+  Buffers b_;
   size_t sortTempBytes_ = 0;
-  DeviceMaxima* dMax_ = nullptr;
-  double *sampleIn_ = nullptr, *sampleOut_ = nullptr;  // gauge and probe buffers (sample())
-  size_t sampleInCap_ = 0, sampleOutCap_ = 0;
-  DeviceMaxima* hostMax_ = nullptr;  // pinned
-  PartMotion<2>* motion_ = nullptr;
-  PartMotion<2>* hostMotion_ = nullptr;  // pinned
-  std::vector<void*> buffers_;
+  PinnedBuffer<DeviceMaxima> hostMax_;
   size_t deviceBytes_ = 0;
   int lastEval_ = 0;
   mutable bool countFresh_ = true;
@@ -596,16 +586,16 @@ bool cudaUsable(std::string& why) {
     return false;
   }
   // Run one tiny kernel: proves the device, the driver and the embedded code all work.
-  int* d = nullptr;
+  cuda::DeviceBuffer<int> d;
   int h = 0;
   cudaError_t r = cudaSetDevice(0);
-  if (r == cudaSuccess) r = cudaMalloc(&d, sizeof(int));
+  if (r == cudaSuccess) r = d.allocate(1);
   if (r == cudaSuccess) {
     cuda::probeKernel<<<1, 1>>>(d);
     r = cudaGetLastError();
   }
   if (r == cudaSuccess) r = cudaMemcpy(&h, d, sizeof(int), cudaMemcpyDeviceToHost);
-  if (d) cudaFree(d);
+  d.reset();
   if (r != cudaSuccess || h != 42) {
     cudaGetLastError();
     why = std::string("a test kernel failed on ") + prop.name + " (" + (r != cudaSuccess ? cudaGetErrorString(r) : "wrong result") + ")";
