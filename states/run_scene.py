@@ -196,32 +196,26 @@ def plots(out, gauges_cols, profiles, snapshots, times, gauge_names):
     written = []
     names = [n for n in gauges_cols if n in gauge_names]
     probe_like = [n for n in gauges_cols if n != "time" and n not in gauge_names]
+
+    def series(columns, ylabel, title, name):
+        fig, ax = plt.subplots(figsize=(10, 4.5))
+        for n in columns[:8]:
+            ax.plot(gauges_cols["time"], gauges_cols[n], label=n, lw=1)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, ncol=4)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, name), dpi=120)
+        plt.close(fig)
+        written.append(name)
+
     if names:
-        fig, ax = plt.subplots(figsize=(10, 4.5))
-        for n in names[:8]:
-            ax.plot(gauges_cols["time"], gauges_cols[n], label=n, lw=1)
-        ax.set_xlabel("t (s)")
-        ax.set_ylabel("water level (m)")
-        ax.set_title("Hydrographs (SPH Flume gauges)")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, ncol=4)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "hydrographs.png"), dpi=120)
-        plt.close(fig)
-        written.append("hydrographs.png")
+        series(names, "water level (m)", "Hydrographs (SPH Flume gauges)", "hydrographs.png")
     if probe_like:
-        fig, ax = plt.subplots(figsize=(10, 4.5))
-        for n in probe_like[:8]:
-            ax.plot(gauges_cols["time"], gauges_cols[n], label=n, lw=1)
-        ax.set_xlabel("t (s)")
-        ax.set_ylabel("pressure (Pa)")
-        ax.set_title("Probe pressures (SPH Flume probes%s)" % (", the first 8" if len(probe_like) > 8 else ""))
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8, ncol=4)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "probes.png"), dpi=120)
-        plt.close(fig)
-        written.append("probes.png")
+        series(probe_like, "pressure (Pa)", "Probe pressures (SPH Flume probes%s)" % (", the first 8" if len(probe_like) > 8 else ""),
+               "probes.png")
     if profiles:
         t, prof = profiles
         rows = sorted(set(prof["row"]))

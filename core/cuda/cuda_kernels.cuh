@@ -55,12 +55,8 @@ __device__ __forceinline__ void atomicMaxFloat(unsigned* slot, float v) {
   atomicMax(slot, __float_as_uint(v));
 }
 
-// Block-wide max of three non-negative floats and sum of a count, then one atomic each.
-template <int Block>
-__device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsigned count, DeviceMaxima* m, bool withMaxima,
-                                            unsigned long long* countSlot) {
-  __shared__ float sA[Block / 32], sV[Block / 32], sS[Block / 32];
-  __shared__ unsigned sC[Block / 32];
+// Warp-wide max of three non-negative floats (withMaxima) and sum of a count, in lane 0.
+__device__ __forceinline__ void warpReduce(float& a2, float& visc, float& s2, unsigned& count, bool withMaxima) {
   for (int o = 16; o > 0; o >>= 1) {
     if (withMaxima) {
       a2 = fmaxf(a2, __shfl_down_sync(0xffffffffu, a2, o));
@@ -69,6 +65,15 @@ __device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsi
     }
     count += __shfl_down_sync(0xffffffffu, count, o);
   }
+}
+
+// Block-wide max of three non-negative floats and sum of a count, then one atomic each.
+template <int Block>
+__device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsigned count, DeviceMaxima* m, bool withMaxima,
+                                            unsigned long long* countSlot) {
+  __shared__ float sA[Block / 32], sV[Block / 32], sS[Block / 32];
+  __shared__ unsigned sC[Block / 32];
+  warpReduce(a2, visc, s2, count, withMaxima);
   const int lane = threadIdx.x & 31, warp = threadIdx.x >> 5;
   if (lane == 0) {
     sA[warp] = a2;
@@ -83,14 +88,7 @@ __device__ __forceinline__ void commitBlock(float a2, float visc, float s2, unsi
     visc = lane < nw ? sV[lane] : 0.f;
     s2 = lane < nw ? sS[lane] : 0.f;
     count = lane < nw ? sC[lane] : 0u;
-    for (int o = 16; o > 0; o >>= 1) {
-      if (withMaxima) {
-        a2 = fmaxf(a2, __shfl_down_sync(0xffffffffu, a2, o));
-        visc = fmaxf(visc, __shfl_down_sync(0xffffffffu, visc, o));
-        s2 = fmaxf(s2, __shfl_down_sync(0xffffffffu, s2, o));
-      }
-      count += __shfl_down_sync(0xffffffffu, count, o);
-    }
+    warpReduce(a2, visc, s2, count, withMaxima);
     if (lane == 0) {
       if (withMaxima) {
         if (a2 > 0.f) atomicMaxFloat(&m->maxAcc2, a2);

@@ -161,6 +161,13 @@ class FieldReader {
   std::set<std::string> known_;
 };
 
+// The corners of a box or a tank: min and max, max above and to the right of min.
+void readCorners(FieldReader& b, Shape& s) {
+  s.min = b.point("min");
+  s.max = b.point("max");
+  if (!(s.max[0] > s.min[0] && s.max[1] > s.min[1])) b.fail("max", "must be above and to the right of min");
+}
+
 Shape readShape(FieldReader& r, const std::string& where) {
   Shape s;
   int kinds = 0;
@@ -168,17 +175,13 @@ Shape readShape(FieldReader& r, const std::string& where) {
     ++kinds;
     FieldReader b(r.raw("box"), r.at("box"));
     s.kind = Shape::Kind::Box;
-    s.min = b.point("min");
-    s.max = b.point("max");
-    if (!(s.max[0] > s.min[0] && s.max[1] > s.min[1])) b.fail("max", "must be above and to the right of min");
+    readCorners(b, s);
   }
   if (r.has("tank")) {
     ++kinds;
     FieldReader b(r.raw("tank"), r.at("tank"));
     s.kind = Shape::Kind::Tank;
-    s.min = b.point("min");
-    s.max = b.point("max");
-    if (!(s.max[0] > s.min[0] && s.max[1] > s.min[1])) b.fail("max", "must be above and to the right of min");
+    readCorners(b, s);
     s.thickness = b.has("thickness") ? b.positive("thickness") : 0.0;
   }
   if (r.has("polygon")) {
