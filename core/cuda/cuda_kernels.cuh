@@ -45,6 +45,17 @@ struct DeviceMaxima {
 constexpr unsigned kTypeMask = 3u;
 
 SPH_HD Vec<2> toVec(float2 a) { return Vec<2>{{a.x, a.y}}; }
+
+// A fault of particle i (sorted index) with original id, as DeviceMaxima keeps it.
+__device__ __forceinline__ void raiseStateFault(DeviceMaxima* m, unsigned i, Fault f, unsigned id) {
+  const unsigned long long key =
+      (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(f == Fault::NotFinite) << 32) | id;
+  atomicMax(&m->binFault, ~key);
+}
+__device__ __forceinline__ void raiseDensityFault(DeviceMaxima* m, unsigned i, unsigned id) {
+  const unsigned long long key = (static_cast<unsigned long long>(i) << 32) | id;
+  atomicMax(&m->densityFault, ~key);
+}
 SPH_HD float2 toF2(const Vec<2>& a) { return make_float2(a[0], a[1]); }
 // Density with the particle's kind in the sign bit (exact: only the sign bit changes).
 __device__ __forceinline__ float signedRho(float rho, bool fluid) { return fluid ? fabsf(rho) : -fabsf(rho); }
@@ -109,13 +120,9 @@ __global__ void __launch_bounds__(kBlock) binKernel(int n, DeviceGrid grid, floa
   if (i >= n) return;
   const float2 r = pos[i];
   const float4 v = vrp[i];
-  const bool finite = isfinite(r.x) && isfinite(r.y) && isfinite(v.x) && isfinite(v.y);
-  const bool inside = r.x >= dmin.x && r.x <= dmax.x && r.y >= dmin.y && r.y <= dmax.y;
-  if (!finite || (!inside && (meta[i] & kTypeMask) == kParticleFluid)) {
-    const unsigned long long key = (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(!finite) << 32) | id[i];
-    atomicMax(&m->binFault, ~key);
-  }
-  keys[i] = finite ? grid.cellOf(r.x, r.y) : 0u;
+  const Fault f = stateFault<2>(toVec(r), Vec<2>{{v.x, v.y}}, (meta[i] & kTypeMask) == kParticleFluid, toVec(dmin), toVec(dmax));
+  if (f != Fault::None) raiseStateFault(m, unsigned(i), f, id[i]);
+  keys[i] = f != Fault::NotFinite ? grid.cellOf(r.x, r.y) : 0u;
   vals[i] = static_cast<unsigned>(i);
 }
 
@@ -139,10 +146,7 @@ __global__ void __launch_bounds__(kBlock) gatherKernel(int n, int numCells, cons
   vrpOut[k] = v;
   metaOut[k] = metaIn[j];
   idOut[k] = idj;
-  if (!(rho >= rhoMin && rho <= rhoMax)) {
-    const unsigned long long key = (static_cast<unsigned long long>(k) << 32) | idj;
-    atomicMax(&m->densityFault, ~key);
-  }
+  if (densityOutOfRange(rho, rhoMin, rhoMax)) raiseDensityFault(m, unsigned(k), idj);
   const unsigned c = sortedKeys[k];
   const unsigned prev = k == 0 ? 0u : sortedKeys[k - 1] + 1u;
   for (unsigned cc = prev; cc <= c; ++cc) cellStart[cc] = static_cast<unsigned>(k);
@@ -309,17 +313,9 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       // P/rho^2 for the next step's first evaluation, and that step's fault checks (the CPU
       // does both at the start of the step; here they cost no extra pass over the state).
       a.stateVrp[i] = make_float4(v[0], v[1], signedRho(rho, fluidI), pressureTerm(rho, p.rho0, p.B));
-      const bool finite = isfinite(r[0]) && isfinite(r[1]) && isfinite(v[0]) && isfinite(v[1]);
-      const bool inside = r[0] >= a.domainMin.x && r[0] <= a.domainMax.x && r[1] >= a.domainMin.y && r[1] <= a.domainMax.y;
-      if (!finite || (!inside && fluidI)) {
-        const unsigned long long key =
-            (static_cast<unsigned long long>(i) << 33) | (static_cast<unsigned long long>(!finite) << 32) | a.id[i];
-        atomicMax(&a.maxima->binFault, ~key);
-      }
-      if (!(rho >= a.rhoMin && rho <= a.rhoMax)) {
-        const unsigned long long key = (static_cast<unsigned long long>(i) << 32) | a.id[i];
-        atomicMax(&a.maxima->densityFault, ~key);
-      }
+      const Fault f = stateFault<2>(r, v, fluidI, toVec(a.domainMin), toVec(a.domainMax));
+      if (f != Fault::None) raiseStateFault(a.maxima, unsigned(i), f, a.id[i]);
+      if (densityOutOfRange(rho, a.rhoMin, a.rhoMax)) raiseDensityFault(a.maxima, unsigned(i), a.id[i]);
       // Still within its binned cell widened by keepMargin? Otherwise sort before next step.
       if (!a.grid.keeps(a.binCell[i], r[0], r[1], a.keepMargin)) a.maxima->needSort = 1u;  // benign race: every writer stores 1
     }

@@ -146,16 +146,8 @@ class CpuBackend final : public Backend<D> {
   void binAndSort(StepMaxima& m) {
     const size_t n = pos_.size();
     for (size_t i = 0; i < n && m.fault == Fault::None; ++i) {
-      const Vec<D>& r = pos_[i];
-      bool finite = true, inside = true;
-      for (int d = 0; d < D; ++d) {
-        finite = finite && std::isfinite(r[d]) && std::isfinite(vel_[i][d]);
-        inside = inside && r[d] >= cfg_.domainMin[d] && r[d] <= cfg_.domainMax[d];
-      }
-      if (!finite || (!inside && type_[i] == kParticleFluid)) {
-        m.fault = finite ? Fault::LeftDomain : Fault::NotFinite;
-        m.faultParticle = long(id_[i]);
-      }
+      m.fault = stateFault<D>(pos_[i], vel_[i], type_[i] == kParticleFluid, cfg_.domainMin, cfg_.domainMax);
+      if (m.fault != Fault::None) m.faultParticle = long(id_[i]);
     }
     if (m.fault != Fault::None) return;
     cells_.build(pos_.data(), n, cfg_.grid);
@@ -307,7 +299,7 @@ class CpuBackend final : public Backend<D> {
 #pragma omp for schedule(static) reduction(min : densityFault)
       for (long i = 0; i < n; ++i) {
         pTerm_[i] = pressureTerm(rho[i], p.rho0, p.B);
-        if (!(rho[i] >= cfg_.rhoMin && rho[i] <= cfg_.rhoMax)) densityFault = std::min(densityFault, i);
+        if (densityOutOfRange(rho[i], cfg_.rhoMin, cfg_.rhoMax)) densityFault = std::min(densityFault, i);
       }
       float maxAcc = 0.f, maxVisc = 0.f, maxSpeed = 0.f;
       // Dynamic chunks: a particle's sums never depend on which thread computes it, so the

@@ -85,6 +85,12 @@ std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const Backe
   return makeCpuBackend<2>(config, choice.threads);
 }
 
+double courantTimeStep(const StepMaxima& m, double h, double c0, double cfl) {
+  double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
+  if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+  return dt;
+}
+
 Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_(scene) {
   GeneratedScene g = generateParticles(scene_);
   particles_ = std::move(g.particles);
@@ -153,8 +159,7 @@ void Simulation::step(double target) {
   const double h = constants_.h, c0 = constants_.c0, cfl = scene_.physics.cfl;
   const StepMaxima m = backend_->beginStep();
   if (m.fault != Fault::None) fail(m);
-  double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
-  if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
+  double dt = courantTimeStep(m, h, c0, cfl);
   if (scene_.physics.viscosity == ViscosityModel::Laminar && scene_.physics.nu > 0.0)
     dt = std::min(dt, 0.125 * h * h / scene_.physics.nu);  // explicit diffusion limit (Morris et al. 1997)
   const double left = std::min(target, nextSample_) - time_;

@@ -90,11 +90,7 @@ void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEvery
   };
   double t = 0.0, worstAcc = 0, worstVisc = 0, worstSpeed = 0, worstPairs = 0, worstDt = 0, pairsAtWorst = 1;
   const double vScale = std::sqrt(sc.physics.gravity * g.constants.depth);
-  auto dtFrom = [&](const StepMaxima& m) {
-    double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
-    if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
-    return dt;
-  };
+  auto dtFrom = [&](const StepMaxima& m) { return courantTimeStep(m, h, c0, cfl); };
   for (int s = 0; s < steps; ++s) {
     const StepMaxima mc = cpu->beginStep();
     const StepMaxima mg = gpu->beginStep();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cell_grid.hpp"
+#include "faults.hpp"
 #include "kernels.hpp"
 #include "mdbc.hpp"
 #include "particles.hpp"
@@ -55,9 +56,6 @@ struct OrderedParticles {
   // several steps (CUDA); empty when the next step sorts anyway.
   std::vector<unsigned> sortCells;
 };
-
-// Why a run cannot continue.
-enum class Fault { None, NotFinite, LeftDomain, DensityOutOfRange };
 
 // What the first force evaluation of a step reports: the limits for the time step and the
 // first unhealthy particle, if any (by its original index).

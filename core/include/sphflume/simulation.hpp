@@ -120,4 +120,8 @@ BackendConfig<2> backendConfig(const Scene& scene, const RunConstants& constants
 // reason says which one was picked and why.
 std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const BackendConfig<2>& config, std::string& reason);
 
+// The time step the first evaluation's maxima allow: the CFL, force and viscous limits, and
+// no particle moving more than the neighbour skin (a laminar run adds its diffusion limit).
+double courantTimeStep(const StepMaxima& m, double h, double c0, double cfl);
+
 }  // namespace sph
