@@ -9,8 +9,10 @@ vtk_module_add_module(SPHFlume::Filters
     vtkSPHPlatePressure
   SOURCES
     sphParticleData.cxx
+    sphPlateOutputs.cxx
   PRIVATE_HEADERS
-    sphParticleData.h)
+    sphParticleData.h
+    sphPlateOutputs.h)
 vtk_module_link(SPHFlume::Filters PRIVATE sphflume_core)
 vtk_module_include(SPHFlume::Filters PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 vtk_module_set_properties(SPHFlume::Filters POSITION_INDEPENDENT_CODE ON)

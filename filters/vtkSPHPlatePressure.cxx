@@ -1,23 +1,16 @@
 #include "vtkSPHPlatePressure.h"
 
 #include "sphParticleData.h"
+#include "sphPlateOutputs.h"
 
-#include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkDoubleArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkIntArray.h"
-#include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPointData.h"
 #include "vtkPointSet.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTable.h"
 
 #include <algorithm>
-#include <initializer_list>
 #include <limits>
 #include <cmath>
 #include <memory>
@@ -73,136 +66,7 @@ std::vector<std::vector<size_t>> split(std::vector<size_t> ids, Key key, double 
   }
   return groups;
 }
-void AddColumns(vtkTable* table, std::initializer_list<vtkAbstractArray*> columns)
-{
-  for (vtkAbstractArray* c : columns)
-  {
-    table->AddColumn(c);
-  }
-}
 
-// The three outputs as they fill: a sample at a time, a face, a row.
-struct Outputs
-{
-  vtkNew<vtkPoints> Points;
-  vtkNew<vtkCellArray> Cells;
-  vtkNew<vtkDoubleArray> Pressure, Wet;
-  vtkNew<vtkIntArray> CellRow, CellPlate, CellFace;
-  vtkNew<vtkIntArray> TRow, TPlate, TFace;
-  vtkNew<vtkDoubleArray> TX, TZ, TP;
-  vtkNew<vtkIntArray> FRow;
-  vtkNew<vtkDoubleArray> FXu, FXd, FUp, FDown, FNet, FLu, FLd;
-
-  Outputs()
-  {
-    this->Pressure->SetName("Pressure");
-    this->Wet->SetName("Wet");
-    this->CellRow->SetName("Row");
-    this->CellPlate->SetName("Plate");
-    this->CellFace->SetName("Face");
-    this->TRow->SetName("row");
-    this->TPlate->SetName("plate");
-    this->TFace->SetName("face");
-    this->TX->SetName("x");
-    this->TZ->SetName("z");
-    this->TP->SetName("pressure");
-    this->FRow->SetName("row");
-    this->FXu->SetName("x_upstream");
-    this->FXd->SetName("x_downstream");
-    this->FUp->SetName("force_upstream");
-    this->FDown->SetName("force_downstream");
-    this->FNet->SetName("net_force");
-    this->FLu->SetName("level_upstream");
-    this->FLd->SetName("level_downstream");
-  }
-
-  // One point of the face polyline begun with BeginFace; pr is NaN where dry.
-  void Sample(int row, int plate, int face, double xf, double z, double pr)
-  {
-    const bool isWet = std::isfinite(pr);
-    this->Cells->InsertCellPoint(this->Points->InsertNextPoint(xf, 0.0, z));
-    this->Pressure->InsertNextValue(isWet ? pr : 0.0);
-    this->Wet->InsertNextValue(isWet ? 1.0 : 0.0);
-    this->TRow->InsertNextValue(row);
-    this->TPlate->InsertNextValue(plate);
-    this->TFace->InsertNextValue(face);
-    this->TX->InsertNextValue(xf);
-    this->TZ->InsertNextValue(z);
-    this->TP->InsertNextValue(pr);
-  }
-
-  void BeginFace(int row, int plate, int face, int samples)
-  {
-    this->Cells->InsertNextCell(samples);
-    this->CellRow->InsertNextValue(row);
-    this->CellPlate->InsertNextValue(plate);
-    this->CellFace->InsertNextValue(face);
-  }
-
-  void Row(int row, const double faceX[2], const double force[2], const double level[2])
-  {
-    this->FRow->InsertNextValue(row);
-    this->FXu->InsertNextValue(faceX[0]);
-    this->FXd->InsertNextValue(faceX[1]);
-    this->FUp->InsertNextValue(force[0]);
-    this->FDown->InsertNextValue(force[1]);
-    this->FNet->InsertNextValue(force[0] - force[1]);
-    this->FLu->InsertNextValue(level[0]);
-    this->FLd->InsertNextValue(level[1]);
-  }
-
-  void WriteTo(vtkPolyData* lines, vtkTable* profiles, vtkTable* forces)
-  {
-    lines->SetPoints(this->Points);
-    lines->SetLines(this->Cells);
-    lines->GetPointData()->AddArray(this->Pressure);
-    lines->GetPointData()->AddArray(this->Wet);
-    lines->GetPointData()->SetActiveScalars("Pressure");
-    lines->GetCellData()->AddArray(this->CellRow);
-    lines->GetCellData()->AddArray(this->CellPlate);
-    lines->GetCellData()->AddArray(this->CellFace);
-    AddColumns(profiles, { this->TRow, this->TPlate, this->TFace, this->TX, this->TZ, this->TP });
-    AddColumns(forces, { this->FRow, this->FXu, this->FXd, this->FUp, this->FDown, this->FNet, this->FLu, this->FLd });
-  }
-};
-} // namespace
-
-vtkStandardNewMacro(vtkSPHPlatePressure);
-
-vtkSPHPlatePressure::vtkSPHPlatePressure()
-  : PartNames(nullptr)
-  , SelectByBox(0)
-  , Box{ 0, 0, 0, 0 }
-  , SampleSpacing(0.0)
-  , PressureArrayName(nullptr)
-  , PartArrayName(nullptr)
-  , ParticleSpacing(0.0)
-{
-  this->SetNumberOfOutputPorts(3);
-  this->SetPressureArrayName("Pressure");
-  this->SetPartArrayName("Part");
-}
-
-vtkSPHPlatePressure::~vtkSPHPlatePressure()
-{
-  this->SetPartNames(nullptr);
-  this->SetPressureArrayName(nullptr);
-  this->SetPartArrayName(nullptr);
-}
-
-vtkPolyData* vtkSPHPlatePressure::GetOutput()
-{
-  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
-}
-
-int vtkSPHPlatePressure::FillOutputPortInformation(int port, vtkInformation* info)
-{
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port > 0 ? "vtkTable" : "vtkPolyData");
-  return 1;
-}
-
-namespace
-{
 // The particles with pressures, types and (selecting by part) parts, and a known spacing.
 bool Load(vtkSPHPlatePressure* filter, vtkPointSet* input, sphvtk::ParticleData& p, std::string& error)
 {
@@ -308,7 +172,7 @@ bool Select(vtkSPHPlatePressure* filter, const sphvtk::ParticleData& p, std::vec
 
 // Row r of plates (their particles): the faces of each plate sampled every ds up the plate
 // over the fluid on the face's side only, and the row's forces and levels.
-void SampleRow(const sphvtk::ParticleData& p, int r, const std::vector<size_t>& row, double ds, Outputs& out)
+void SampleRow(const sphvtk::ParticleData& p, int r, const std::vector<size_t>& row, double ds, sphvtk::PlateOutputs& out)
 {
   const double dp = p.Spacing;
   auto X = [&](size_t i) { return double(p.X[i * p.Stride]); };
@@ -374,6 +238,40 @@ void SampleRow(const sphvtk::ParticleData& p, int r, const std::vector<size_t>& 
 }
 } // namespace
 
+vtkStandardNewMacro(vtkSPHPlatePressure);
+
+vtkSPHPlatePressure::vtkSPHPlatePressure()
+  : PartNames(nullptr)
+  , SelectByBox(0)
+  , Box{ 0, 0, 0, 0 }
+  , SampleSpacing(0.0)
+  , PressureArrayName(nullptr)
+  , PartArrayName(nullptr)
+  , ParticleSpacing(0.0)
+{
+  this->SetNumberOfOutputPorts(3);
+  this->SetPressureArrayName("Pressure");
+  this->SetPartArrayName("Part");
+}
+
+vtkSPHPlatePressure::~vtkSPHPlatePressure()
+{
+  this->SetPartNames(nullptr);
+  this->SetPressureArrayName(nullptr);
+  this->SetPartArrayName(nullptr);
+}
+
+vtkPolyData* vtkSPHPlatePressure::GetOutput()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+int vtkSPHPlatePressure::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port > 0 ? "vtkTable" : "vtkPolyData");
+  return 1;
+}
+
 int vtkSPHPlatePressure::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -386,7 +284,7 @@ int vtkSPHPlatePressure::RequestData(
     return 0;
   }
   const double ds = this->SampleSpacing > 0 ? this->SampleSpacing : 0.5 * p.Spacing;
-  Outputs out;
+  sphvtk::PlateOutputs out;
   const auto rows = split(selected, [&](size_t i) { return double(p.X[i * p.Stride]); }, 1.5 * p.Spacing);
   for (size_t r = 0; r < rows.size(); ++r)
   {

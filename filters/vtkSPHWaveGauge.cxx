@@ -33,7 +33,8 @@ struct vtkSPHWaveGauge::Internals
   std::vector<double> X, ProbeX, ProbeZ;
   std::vector<std::vector<double>> Rows;
 
-  // The gauges and probes of this update: the scene's (when used), then the added ones.
+  // Starts an update (or a walk) with no rows and its gauges and probes: the scene's (when
+  // used), then the added ones.
   void Collect(const sphvtk::ParticleData& p, bool sceneGauges, bool sceneProbes);
   // Time, each gauge's level, each probe's pressure.
   std::vector<double> Sample(const sphvtk::ParticleData& p, double time, double zMin, double zMax) const;
