@@ -38,6 +38,15 @@ long advanceSteps(sph::Simulation& sim, long n, double dtGuess) {
   return sim.steps() - s0;
 }
 
+// The CUDA tuning to time, from the environment, so that bench_gpu_device.sh compares
+// variants on one machine: SPHFLUME_CUDA_SORT_EVERY_STEP=1, SPHFLUME_CUDA_SORT_MARGIN=0.1.
+sph::CudaOptions cudaOptionsFromEnvironment() {
+  sph::CudaOptions o;
+  if (const char* every = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP")) o.sortEveryStep = std::string(every) == "1";
+  if (const char* margin = std::getenv("SPHFLUME_CUDA_SORT_MARGIN")) o.sortMargin = float(std::atof(margin));
+  return o;
+}
+
 // Times about 3e8 particle-steps (60-1000 steps) from startTime on, then the phase split;
 // prints the row.
 void benchRow(sph::Simulation& sim, const char* label, double setup, double startTime) {
@@ -107,7 +116,7 @@ int main(int argc, char** argv) {
                                             sph::parseOverride("physics.h_over_dp=1.4142135623730951"),
                                             sph::parseOverride("physics.delta_sph.enabled=true"), sph::parseOverride("run.end_time=100"),
                                             sph::parseOverride("run.gauge_interval=100"), sph::parseOverride("run.output_interval=100")});
-      sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0});
+      sph::Simulation sim(sc, sph::BackendChoice{"cuda", 0, cudaOptionsFromEnvironment()});
       const double setup = now() - t0;
       char label[64];
       std::snprintf(label, sizeof label, si.startTime > 0 ? "%s from t=%.2f s" : "%s", si.name, si.startTime);
@@ -120,7 +129,7 @@ int main(int argc, char** argv) {
       const double t0 = now();
       const sph::Checkpoint c = sph::readCheckpoint(runDir + "/checkpoint");
       const sph::Scene sc = sph::checkpointScene(c, {sph::parseOverride("run.end_time=1e6")});
-      const auto sim = sph::resumeSimulation(c, sc, sph::BackendChoice{"cuda", 0});
+      const auto sim = sph::resumeSimulation(c, sc, sph::BackendChoice{"cuda", 0, cudaOptionsFromEnvironment()});
       char label[256];
       std::snprintf(label, sizeof label, "%s (%s) from its checkpoint at t=%.2f s", sc.name.c_str(), runDir.c_str(), sim->time());
       benchRow(*sim, label, now() - t0, 0.0);

@@ -26,7 +26,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <functional>
 #include <limits>
 
@@ -73,11 +72,10 @@ double relDiff(double a, double b) { return std::fabs(a - b) / std::max({std::fa
 // sideways with x(t) = A sin(w t). Checks every step's maxima and pair count, and the state.
 void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEveryStep = false) {
   GeneratedScene g = generateParticles(sc);
-  const BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
+  BackendConfig<2> cfg = backendConfig(sc, g.constants, g.particles);
+  cfg.cuda.sortEveryStep = sortEveryStep;
   auto cpu = makeCpuBackend<2>(cfg, 0);
-  if (sortEveryStep) setenv("SPHFLUME_CUDA_SORT_EVERY_STEP", "1", 1);
   auto gpu = makeCudaBackend(cfg);
-  unsetenv("SPHFLUME_CUDA_SORT_EVERY_STEP");
   cpu->upload(g.particles);
   gpu->upload(g.particles);
   const double h = g.constants.h, c0 = g.constants.c0, cfl = sc.physics.cfl, w = 2 * kPi * 2.0;
@@ -92,11 +90,7 @@ void stepSideBySide(const Scene& sc, int steps, double amplitude, bool sortEvery
   };
   double t = 0.0, worstAcc = 0, worstVisc = 0, worstSpeed = 0, worstPairs = 0, worstDt = 0, pairsAtWorst = 1;
   const double vScale = std::sqrt(sc.physics.gravity * g.constants.depth);
-  auto dtFrom = [&](const StepMaxima& m) {
-    double dt = cfl * std::min(std::sqrt(h / std::max(m.maxAcc, 1e-20f)), h / (c0 + h * m.maxViscTerm));
-    if (m.maxSpeed > 0.f) dt = std::min(dt, double(kNeighbourSkin) * 2.0 * h / m.maxSpeed);
-    return dt;
-  };
+  auto dtFrom = [&](const StepMaxima& m) { return courantTimeStep(m, h, c0, cfl); };
   for (int s = 0; s < steps; ++s) {
     const StepMaxima mc = cpu->beginStep();
     const StepMaxima mg = gpu->beginStep();

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cell_grid.hpp"
+#include "faults.hpp"
 #include "kernels.hpp"
 #include "mdbc.hpp"
 #include "particles.hpp"
@@ -14,6 +15,13 @@
 #include "run_errors.hpp"
 
 namespace sph {
+
+// Tuning of the CUDA backend (the CPU backend has none): its cells are higher than the kernel
+// support by a margin, so that one cell sort serves several steps.
+struct CudaOptions {
+  float sortMargin = 0.05f;    // the extra cell height, a fraction of 2h
+  bool sortEveryStep = false;  // sort before every step anyway (for comparing the two)
+};
 
 template <int D>
 struct BackendConfig {
@@ -26,6 +34,7 @@ struct BackendConfig {
   CellGrid<D> grid;
   Vec<D> domainMin, domainMax;  // fluid leaving this box stops the run
   float rhoMin, rhoMax;         // densities outside stop the run (far beyond the EOS' range)
+  CudaOptions cuda;
 };
 
 // Rigid prescribed motion of one part: displacement from its pose at the start of the time
@@ -47,9 +56,6 @@ struct OrderedParticles {
   // several steps (CUDA); empty when the next step sorts anyway.
   std::vector<unsigned> sortCells;
 };
-
-// Why a run cannot continue.
-enum class Fault { None, NotFinite, LeftDomain, DensityOutOfRange };
 
 // What the first force evaluation of a step reports: the limits for the time step and the
 // first unhealthy particle, if any (by its original index).

@@ -29,6 +29,7 @@ struct Progress {
 struct BackendChoice {
   std::string request = "auto";  // cpu | cuda | auto
   int threads = 0;               // CPU threads; 0 = all
+  CudaOptions cuda;              // the CUDA backend's tuning
 };
 
 // Where a run's time went (sphflume run --profile): the backend's phases and the simulation's
@@ -118,5 +119,9 @@ BackendConfig<2> backendConfig(const Scene& scene, const RunConstants& constants
 // The backend factory: "cpu", "cuda" or "auto" (CUDA when a usable GPU is present).
 // reason says which one was picked and why.
 std::unique_ptr<Backend<2>> makeBackend(const BackendChoice& choice, const BackendConfig<2>& config, std::string& reason);
+
+// The time step the first evaluation's maxima allow: the CFL, force and viscous limits, and
+// no particle moving more than the neighbour skin (a laminar run adds its diffusion limit).
+double courantTimeStep(const StepMaxima& m, double h, double c0, double cfl);
 
 }  // namespace sph
