@@ -1,7 +1,9 @@
 #pragma once
 // A test hook: SPHFLUME_INJECT_FAULT=<kind> makes a run throw that kind of failure at its first
-// progress report (about a second in, after some samples), so tests/cli/test_cli.sh reaches
-// every exit path without a broken GPU, a full disk or a bug. Unset, it costs one getenv a second.
+// progress report (one a second) past kInjectAfter of simulated time, so that samples exist
+// however slow the machine (at the first report alone, a loaded 2-core machine had none yet), and
+// tests/cli/test_cli.sh reaches every exit path without a broken GPU, a full disk or a bug.
+// Unset, it costs one getenv a second.
 #include <cstdlib>
 #include <new>
 #include <stdexcept>
@@ -11,9 +13,11 @@
 
 namespace sph::cli {
 
-inline void injectFaultForTests() {
+constexpr double kInjectAfter = 0.02;  // s: four samples of dam_break.json (gauge interval 0.005 s)
+
+inline void injectFaultForTests(double simTime) {
   const char* kind = std::getenv("SPHFLUME_INJECT_FAULT");
-  if (!kind) return;
+  if (!kind || simTime < kInjectAfter) return;
   const std::string k = kind;
   if (k == "backend") throw BackendError("injected: CUDA backend: cudaMemcpyAsync failed (cudaErrorLaunchFailure: unspecified launch failure)");
   if (k == "device_memory") throw OutOfDeviceMemory("injected: CUDA backend: out of device memory for 1000 particles (asked for 1 MiB more)");

@@ -258,7 +258,7 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   auto report = [&](const sph::Progress& p) {
-    injectFaultForTests();
+    injectFaultForTests(p.simTime);
     const double eta = p.simTime > 0 ? p.wallSeconds * (p.endTime - p.simTime) / p.simTime : 0.0;
     std::fprintf(stderr, "%st = %.4f / %.4f s, %ld steps, %.1f s elapsed, ETA %.0f s%s", tty ? "\r" : "", p.simTime, p.endTime,
                  p.steps, p.wallSeconds, eta, tty ? "   " : "\n");

@@ -190,15 +190,15 @@ void Simulation::step(double target) {
 void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress,
                            const std::function<void()>& afterStep) {
   const auto start = std::chrono::steady_clock::now();
-  auto lastReport = start;
+  if (lastReport_ == std::chrono::steady_clock::time_point{}) lastReport_ = start;
   auto addWall = [&] { wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   try {
     while (time_ < target - 1e-12) {
       step(target);
       if (afterStep) afterStep();
       const auto now = std::chrono::steady_clock::now();
-      if (progress && now - lastReport > std::chrono::seconds(1)) {
-        lastReport = now;
+      if (progress && now - lastReport_ > std::chrono::seconds(1)) {
+        lastReport_ = now;
         progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
       }
     }

@@ -65,7 +65,7 @@ expect 5 "cannot write $tmp/sw/summary.json" -- "$sphflume" run "$scenes/dam_bre
 (ulimit -v 150000; expect 7 "need about 271 MiB" -- timeout 120 "$sphflume" run "$scenes/dam_break.json" --threads 1 --set dp=0.0003 \
   --set run.end_time=0.0001 --out "$tmp/hm"; exit $fail) || fail=1
 grep -q '"status": "out of memory"' "$tmp/hm/summary.json" || { echo "FAIL: no out-of-memory summary"; fail=1; }
-# Failures injected at the first progress report, about a second into a long run.
+# Failures injected at the first progress report past 0.02 s of a long run (4 samples or more).
 injected() {  # injected KIND CODE STATUS MESSAGE-FRAGMENT
   expect "$2" "$4" -- env SPHFLUME_INJECT_FAULT="$1" "$sphflume" run "$scenes/dam_break.json" --set run.end_time=60 --out "$tmp/i_$1"
   has_outcome "$tmp/i_$1" "$3" 3

@@ -106,6 +106,9 @@ class Simulation {
   std::string backendReason_;
   SamplePoints samplePoints_;
   double time_ = 0.0, lastDt_ = 0.0, wall_ = 0.0, sampleWall_ = 0.0, nextSample_ = 0.0, initialVolume_ = 0.0;
+  // The last progress report, across advanceTo calls: a caller that advances in chunks shorter
+  // than the report interval (a frame at a time) still gets a report every second.
+  std::chrono::steady_clock::time_point lastReport_{};
   bool profiling_ = false;
   double dampWall_ = 0.0, sampleWallAtProfileStart_ = 0.0;
   long steps_ = 0;
