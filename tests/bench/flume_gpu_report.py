@@ -16,6 +16,7 @@ gauges.csv, log). Every number comes from the run's own files through `sphflume 
     its bound and free waves with first- and second-order (Madsen) piston motion.
 """
 import argparse
+import csv
 import json
 import math
 import os
@@ -57,6 +58,22 @@ def analyze(a, run, t0, t1, extra=()):
     if extra:
         cmd += ["--scene", os.path.join(SCENES, run["scene"] + ".json")]
     return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def first_harmonic_height(run, gauge, t0, t1, period):
+    """2 a1: twice the amplitude at the wavemaker's frequency, a least-squares fit of the mean,
+    the first and the second harmonic to the gauge over [t0, t1). Unlike one wave's zero
+    up-crossing height, it does not move with the second harmonics' beat along the flume."""
+    import numpy as np
+    with open(os.path.join(run["dir"], "gauges.csv")) as f:
+        rows = list(csv.DictReader(f))
+    t = np.array([float(row["time"]) for row in rows])
+    z = np.array([float(row[gauge]) for row in rows])
+    keep = (t >= t0) & (t < t1)
+    w = 2 * math.pi / period * t[keep]
+    design = np.column_stack([np.ones_like(w), np.cos(w), np.sin(w), np.cos(2 * w), np.sin(2 * w)])
+    coef = np.linalg.lstsq(design, z[keep], rcond=None)[0]
+    return 2 * math.hypot(coef[1], coef[2])
 
 
 def group_velocity(period, depth):
@@ -140,18 +157,24 @@ def decay(a, runs):
             t0 = start_l1 + (g["x"] - gauges[0]["x"]) / cg
             t1 = t0 + 2 * wave["period"]
             if t1 > r["end"] + 1e-6:
-                rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1))
+                rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |  |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1))
                 continue
             h = analyze(a, r, t0, t1)["columns"][g["name"]]["mean_height"]
-            heights.append((g["name"], h))
-            rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h,
-                                                                              100 * (h / wave["height"] - 1)))
+            h1 = first_harmonic_height(r, g["name"], t0, t1, wave["period"])
+            heights.append((g["name"], h, h1))
+            rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) | %.3f |" % (
+                g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h, 100 * (h / wave["height"] - 1), h1))
         lines += ["dp %g m, %.0f s: group velocity %.2f m/s, L = %.1f m." % (r["dp"], r["end"], cg, length), "",
-                  "| gauge | x (m) | wavelengths from the piston | window (s) | H (m) |", "|---|---|---|---|---|"] + rows
+                  "| gauge | x (m) | wavelengths from the piston | window (s) | H, zero up-crossing (m) | first harmonic 2 a1 (m) |",
+                  "|---|---|---|---|---|---|"] + rows
         if len(heights) >= 2:
-            (n0, h0), (n1, h1) = heights[0], heights[-1]
-            lines += ["", "Decay %s -> %s: %.1f %%; %s against the target H = %.2f m: %+.1f %%." % (
-                n0, n1, 100 * (1 - h1 / h0), n1, wave["height"], 100 * (h1 / wave["height"] - 1))]
+            (n0, h0, f0), (n1, h1, f1) = heights[0], heights[-1]
+            lines += ["", "Decay %s -> %s: %.1f %% (first harmonic: %.1f %%); %s against the target H = %.2f m: %+.1f %%." % (
+                n0, n1, 100 * (1 - h1 / h0), 100 * (1 - f1 / f0), n1, wave["height"], 100 * (h1 / wave["height"] - 1)),
+                "The 2-period window holds one whole wave, whose zero up-crossing height also moves with the "
+                "harmonics (bound and free second harmonics beat along the flume); 2 a1, the amplitude at the paddle "
+                "frequency, does not, and for a Stokes wave it equals the linear (Biesel) target."]
+    return lines
     return lines
 
 
