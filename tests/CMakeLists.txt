@@ -32,6 +32,8 @@ endforeach()
 set_tests_properties(SceneFuzz PROPERTIES TIMEOUT 60)  # a hang in the reader fails, not stalls, CI
 
 add_test(NAME cli_exit_codes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
+add_test(NAME convergence_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_convergence_report.py
+                                         $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_checkpoint_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_resume.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
 
 add_subdirectory(bench)

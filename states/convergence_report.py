@@ -1,0 +1,180 @@
+#!/usr/bin/env python3
+"""The seed's study converged in dp (issue 12): Kt and run-up of breakwater A and B at several
+dp, with the Richardson-extrapolated value and its uncertainty, and whether the A/B
+difference survives resolution.
+
+    /usr/bin/python3 states/convergence_report.py RUN_DIR... [--window 21.6 29.6]
+                     [--sphflume build/core/sphflume] [--out out/convergence.md]
+
+Each RUN_DIR is searched for finished runs (a summary.json beside a gauges.csv): the folders
+of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/flume_report.py.
+Runs are grouped by dp; at each dp Kt = H_t(breakwater) / H_t(flume_empty) at the gauge
+'transmitted' (zero up-crossing mean height over the window, `sphflume analyze`).
+
+With three dp at a constant ratio r the observed order is p = ln((f3 - f2) / (f2 - f1)) / ln r
+(f1 the finest), the extrapolated value f1 + (f1 - f2) / (r^p - 1), and the uncertainty Roache's
+grid convergence index 1.25 |f1 - f2| / (r^p - 1). With two dp, or when the differences
+change sign (no monotone convergence), the uncertainty is |f1 - f2| and nothing is
+extrapolated. The A/B difference survives when |Kt_A - Kt_B| at the finest dp exceeds the sum
+of the two uncertainties.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SAFETY_FACTOR = 1.25  # Roache's, for three grids
+
+
+def richardson(values):
+    """values: [(dp, f)], any order. Returns a dict: finest, extrapolated (None unless three
+    levels converge monotonically at a constant ratio), order, uncertainty, note."""
+    pts = sorted(values)  # finest first
+    if len(pts) < 2:
+        return {"finest": pts[0][1] if pts else None, "extrapolated": None, "order": None, "uncertainty": None,
+                "note": "one dp: no convergence estimate"}
+    (h1, f1), (h2, f2) = pts[0], pts[1]
+    out = {"finest": f1, "extrapolated": None, "order": None, "uncertainty": abs(f1 - f2),
+           "note": "two dp: uncertainty |f1 - f2|"}
+    if len(pts) < 3:
+        return out
+    h3, f3 = pts[2]
+    r = h2 / h1
+    if abs(h3 / h2 - r) > 1e-6 * r:
+        out["note"] = "dp ratios differ (%.3g, %.3g): no extrapolation" % (r, h3 / h2)
+        return out
+    e21, e32 = f1 - f2, f2 - f3
+    if e21 == 0.0:
+        out.update(extrapolated=f1, uncertainty=0.0, note="the two finest agree exactly")
+        return out
+    if e32 == 0.0 or e32 / e21 <= 0.0:
+        out["note"] = "no monotone convergence (the differences change sign): uncertainty |f1 - f2|"
+        return out
+    p = math.log(e32 / e21) / math.log(r)
+    if p <= 0.0:
+        out["note"] = "diverging (observed order %.2f): uncertainty |f1 - f2|" % p
+        return out
+    gain = r ** p - 1.0
+    out.update(extrapolated=f1 + e21 / gain, order=p, uncertainty=SAFETY_FACTOR * abs(e21) / gain,
+               note="three dp, ratio %.3g: Richardson, GCI" % r)
+    return out
+
+
+def difference_survives(a, b):
+    """a, b: richardson() results. True when the finest values differ by more than the sum of
+    their uncertainties; None when either has no uncertainty."""
+    if a["uncertainty"] is None or b["uncertainty"] is None:
+        return None
+    return abs(a["finest"] - b["finest"]) > a["uncertainty"] + b["uncertainty"]
+
+
+def find_runs(roots):
+    runs = []
+    for root in roots:
+        for d, _, files in os.walk(root):
+            if "summary.json" in files and "gauges.csv" in files:
+                with open(os.path.join(d, "summary.json")) as f:
+                    s = json.load(f)
+                if "scene" in s and "dp" in s:
+                    runs.append({"dir": d, "scene": s["scene"], "dp": float(s["dp"]), "end": float(s.get("sim_time", 0.0))})
+    return runs
+
+
+def analyze(sphflume, run, window):
+    cmd = [sphflume, "analyze", os.path.join(run["dir"], "gauges.csv"), "--from", "%g" % window[0], "--to", "%g" % window[1]]
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)["columns"]
+
+
+def still_water_level(scene):
+    with open(os.path.join(REPO, "states", "scenes", scene + ".json")) as f:
+        spec = json.load(f)
+    return max(b["box"]["max"][1] for b in spec["fluid"])
+
+
+def measure(a, runs):
+    """{variant: [(dp, Kt, run-up)]} from the runs whose window lies inside their run."""
+    by_dp = {}
+    for r in runs:
+        if r["end"] + 1e-6 < a.window[1]:
+            print("convergence_report: %s ends at %g s, before the window: skipped" % (r["dir"], r["end"]), file=sys.stderr)
+            continue
+        by_dp.setdefault(r["dp"], {})[r["scene"]] = r
+    table = {}
+    for dp, scenes in sorted(by_dp.items()):
+        empty = scenes.get("flume_empty")
+        if empty is None:
+            print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed" % dp, file=sys.stderr)
+            continue
+        h_empty = analyze(a.sphflume, empty, a.window)["transmitted"]["mean_height"]
+        for v in ("A", "B"):
+            run = scenes.get("breakwater_" + v)
+            if run is None:
+                continue
+            c = analyze(a.sphflume, run, a.window)
+            runup = c.get("runup_%s_row1" % v, {}).get("max")
+            table.setdefault(v, []).append((dp, c["transmitted"]["mean_height"] / h_empty,
+                                            None if runup is None else runup - still_water_level(run["scene"])))
+    return table
+
+
+def fmt(x, spec="%.3f"):
+    return "-" if x is None else spec % x
+
+
+def report(a, table):
+    lines = ["# Kt of the seed's study against dp", "",
+             "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
+             "| variant | dp (m) | Kt | run-up H_P (m) |", "|---|---|---|---|"]
+    for v, rows in sorted(table.items()):
+        for dp, kt, runup in sorted(rows, reverse=True):
+            lines.append("| %s | %g | %.3f | %s |" % (v, dp, kt, fmt(runup, "%.2f")))
+    lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
+    results = {}
+    for v, rows in sorted(table.items()):
+        results[v] = richardson([(dp, kt) for dp, kt, _ in rows])
+        runups = [(dp, ru) for dp, _, ru in rows if ru is not None]
+        for what, res in (("Kt", results[v]), ("run-up (m)", richardson(runups) if runups else None)):
+            if res is None:
+                continue
+            lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (v, what, fmt(res["finest"]), fmt(res["extrapolated"]), fmt(res["order"], "%.2f"),
+                                                             fmt(res["uncertainty"]), res["note"]))
+    if "A" in results and "B" in results:
+        survives = difference_survives(results["A"], results["B"])
+        diff = results["A"]["finest"] - results["B"]["finest"]
+        verdict = {True: "survives resolution: it exceeds the two uncertainties together",
+                   False: "does not survive resolution: it lies within the two uncertainties together",
+                   None: "cannot be judged: one dp only"}[survives]
+        lines += ["", "Kt_A - Kt_B at the finest dp = %+.3f: the A/B difference %s (the seed: Kt_A about 0.43, "
+                  "Kt_B about 0.63 from its transmitted heights; both variants have porosity 0.5)." % (diff, verdict)]
+    return "\n".join(lines) + "\n"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("runs", nargs="+", metavar="RUN_DIR")
+    p.add_argument("--window", type=float, nargs=2, default=[21.6, 29.6], metavar=("T0", "T1"))
+    p.add_argument("--sphflume", default=os.path.join(REPO, "build", "core", "sphflume"))
+    p.add_argument("--out", default=os.path.join(REPO, "out", "convergence.md"))
+    a = p.parse_args()
+    missing = [d for d in a.runs if not os.path.isdir(d)]
+    if missing:
+        print("convergence_report: no such folder: %s" % ", ".join(missing), file=sys.stderr)
+        return 2
+    table = measure(a, find_runs(a.runs))
+    if not table:
+        print("convergence_report: no breakwater run with a flume_empty run at the same dp under %s" % " ".join(a.runs), file=sys.stderr)
+        return 2
+    text = report(a, table)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+    with open(a.out, "w") as f:
+        f.write(text)
+    print(text, end="")
+    print("convergence_report: written to", a.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
