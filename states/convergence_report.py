@@ -9,7 +9,9 @@ difference survives resolution.
 Each RUN_DIR is searched for finished runs (a summary.json beside a gauges.csv): the folders
 of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/flume_report.py.
 Runs are grouped by dp; at each dp Kt = H_t(breakwater) / H_t(flume_empty) at the gauge
-'transmitted' (zero up-crossing mean height over the window, `sphflume analyze`).
+'transmitted' (zero up-crossing mean height over the window, `sphflume analyze`), and Kt1,
+the same ratio of the first harmonics (2 a1 at the paddle frequency), which the harmonics
+that one wave's height carries do not move.
 
 With three dp at a constant ratio r the observed order is p = ln((f3 - f2) / (f2 - f1)) / ln r
 (f1 the finest), the extrapolated value f1 + (f1 - f2) / (r^p - 1), and the uncertainty Roache's
@@ -88,14 +90,36 @@ def analyze(sphflume, run, window):
     return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)["columns"]
 
 
-def still_water_level(scene):
+def read_scene(scene):
     with open(os.path.join(REPO, "states", "scenes", scene + ".json")) as f:
-        spec = json.load(f)
-    return max(b["box"]["max"][1] for b in spec["fluid"])
+        return json.load(f)
+
+
+def still_water_level(scene):
+    return max(b["box"]["max"][1] for b in read_scene(scene)["fluid"])
+
+
+def paddle_period(scene):
+    return next(s["motion"]["wave"]["period"] for s in read_scene(scene)["solids"] if "wave" in s.get("motion", {}))
+
+
+def first_harmonic_height(run, gauge, window, period):
+    """2 a1 at the paddle frequency: the Fourier projection over the window's samples (exact for
+    each harmonic when the window holds whole periods, as 21.6-29.6 s holds two of 4 s). One
+    wave's zero up-crossing height also moves with the harmonics that the plates shed."""
+    import csv
+    with open(os.path.join(run["dir"], "gauges.csv")) as f:
+        rows = [(float(r["time"]), float(r[gauge])) for r in csv.DictReader(f)]
+    rows = [(t, z) for t, z in rows if window[0] <= t < window[1]]
+    w = 2 * math.pi / period
+    c = sum(z * math.cos(w * t) for t, z in rows) * 2 / len(rows)
+    s = sum(z * math.sin(w * t) for t, z in rows) * 2 / len(rows)
+    return 2 * math.hypot(c, s)
 
 
 def measure(a, runs):
-    """{variant: [(dp, Kt, run-up)]} from the runs whose window lies inside their run."""
+    """{variant: [(dp, Kt, Kt of the first harmonic, run-up)]} from the runs whose window lies
+    inside their run."""
     by_dp = {}
     for r in runs:
         if r["end"] + 1e-6 < a.window[1]:
@@ -109,6 +133,8 @@ def measure(a, runs):
             print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed" % dp, file=sys.stderr)
             continue
         h_empty = analyze(a.sphflume, empty, a.window)["transmitted"]["mean_height"]
+        period = paddle_period(empty["scene"])
+        h1_empty = first_harmonic_height(empty, "transmitted", a.window, period)
         for v in ("A", "B"):
             run = scenes.get("breakwater_" + v)
             if run is None:
@@ -116,6 +142,7 @@ def measure(a, runs):
             c = analyze(a.sphflume, run, a.window)
             runup = c.get("runup_%s_row1" % v, {}).get("max")
             table.setdefault(v, []).append((dp, c["transmitted"]["mean_height"] / h_empty,
+                                            first_harmonic_height(run, "transmitted", a.window, period) / h1_empty,
                                             None if runup is None else runup - still_water_level(run["scene"])))
     return table
 
@@ -127,16 +154,18 @@ def fmt(x, spec="%.3f"):
 def report(a, table):
     lines = ["# Kt of the seed's study against dp", "",
              "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
-             "| variant | dp (m) | Kt | run-up H_P (m) |", "|---|---|---|---|"]
+             "Kt1 is the same ratio of the first harmonics (2 a1 at the paddle frequency).", "",
+             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) |", "|---|---|---|---|---|"]
     for v, rows in sorted(table.items()):
-        for dp, kt, runup in sorted(rows, reverse=True):
-            lines.append("| %s | %g | %.3f | %s |" % (v, dp, kt, fmt(runup, "%.2f")))
+        for dp, kt, kt1, runup in sorted(rows, reverse=True):
+            lines.append("| %s | %g | %.3f | %.3f | %s |" % (v, dp, kt, kt1, fmt(runup, "%.2f")))
     lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
     results = {}
     for v, rows in sorted(table.items()):
-        results[v] = richardson([(dp, kt) for dp, kt, _ in rows])
-        runups = [(dp, ru) for dp, _, ru in rows if ru is not None]
-        for what, res in (("Kt", results[v]), ("run-up (m)", richardson(runups) if runups else None)):
+        results[v] = richardson([(dp, kt) for dp, kt, _, _ in rows])
+        runups = [(dp, ru) for dp, _, _, ru in rows if ru is not None]
+        for what, res in (("Kt", results[v]), ("Kt1", richardson([(dp, kt1) for dp, _, kt1, _ in rows])),
+                          ("run-up (m)", richardson(runups) if runups else None)):
             if res is None:
                 continue
             lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (v, what, fmt(res["finest"]), fmt(res["extrapolated"]), fmt(res["order"], "%.2f"),

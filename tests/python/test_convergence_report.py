@@ -59,11 +59,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check(p.returncode == 0, "convergence_report.py exits 0")
     text = open(out).read() if os.path.exists(out) else ""
     rows = {line.split("|")[1].strip() + " " + line.split("|")[2].strip(): line for line in text.splitlines() if line.startswith("| A |") or line.startswith("| B |")}
-    a_kt, b_kt = rows.get("A Kt", ""), rows.get("B Kt", "")
+    a_kt, b_kt, a_kt1 = rows.get("A Kt", ""), rows.get("B Kt", ""), rows.get("A Kt1", "")
     check("| 0.500 |" in a_kt and "| 2.00 |" in a_kt, "A: Kt extrapolated 0.500, order 2.00 (%s)" % a_kt)
     check("| 0.700 |" in b_kt and "| 1.00 |" in b_kt, "B: Kt extrapolated 0.700, order 1.00 (%s)" % b_kt)
+    check("| 0.500 |" in a_kt1 and "| 2.00 |" in a_kt1, "A: the first harmonics' Kt1 the same for a pure sine (%s)" % a_kt1)
     check("survives resolution: it exceeds" in text, "the A/B difference (0.506 against 0.950) survives")
-    check("| A | 0.05 | 0.600 | 1.00 |" in text, "run-up of A is the record's 7.0 m less the still water's 6 m")
+    check("| A | 0.05 | 0.600 | 0.600 | 1.00 |" in text, "run-up of A is the record's 7.0 m less the still water's 6 m")
     bad = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), os.path.join(tmp, "nope"), "--sphflume", sphflume],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "no such folder" in bad.stderr, "a missing folder: exit 2, named")
