@@ -2,6 +2,7 @@
 // particle and the time, keeping the samples taken before the stop.
 #include <gtest/gtest.h>
 
+#include "sphflume/resume.hpp"
 #include "sphflume/simulation.hpp"
 
 namespace {
@@ -45,6 +46,30 @@ TEST(Instability, TimeStepFarTooLargeStopsTheRun) {
   const std::string m = stopMessage({"physics.cfl=1.0", "physics.alpha=0"});
   EXPECT_NE(m.find("run stopped at t = "), std::string::npos) << m;
   EXPECT_NE(m.find("lower physics.cfl"), std::string::npos) << m;
+}
+
+TEST(Instability, CollapsedTimeStepIsItsOwnStopWithoutAParticle) {
+  // One fluid particle at 1e13 m/s (finite, inside the domain until it moves): the Courant
+  // step shrinks below 1e-12 h/c0 before any particle leaves, and the stop names the step,
+  // not a particle (issue 14: it used to read particle -1's type and part name).
+  const Scene sc = readScene(SPHFLUME_SCENES "/dam_break.json", {parseOverride("dp=0.02")});
+  Simulation sim(sc, BackendChoice{"cpu", 1});
+  sim.advanceTo(0.001);
+  RunState state = checkpointOf(sim).state;
+  auto& set = state.particles.set;
+  size_t k = 0;
+  while (set.type[k] != kParticleFluid) ++k;
+  set.vel[k] = Vec<2>{{1e13f, 0.f}};
+  sim.restore(state);
+  std::string message = "(no stop)";
+  try {
+    sim.advanceTo(0.002);
+  } catch (const RunError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("the time step collapsed"), std::string::npos) << message;
+  EXPECT_EQ(message.find("particle "), std::string::npos) << message;
+  EXPECT_NE(message.find("physics.cfl"), std::string::npos) << message;
 }
 
 }  // namespace
