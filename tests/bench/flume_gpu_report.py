@@ -16,7 +16,6 @@ gauges.csv, log). Every number comes from the run's own files through `sphflume 
     its bound and free waves with first- and second-order (Madsen) piston motion.
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -26,6 +25,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
+sys.path.insert(0, os.path.join(REPO, "states"))
+from convergence_report import first_harmonic_height  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
 
@@ -58,22 +59,6 @@ def analyze(a, run, t0, t1, extra=()):
     if extra:
         cmd += ["--scene", os.path.join(SCENES, run["scene"] + ".json")]
     return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
-
-
-def first_harmonic_height(run, gauge, t0, t1, period):
-    """2 a1: twice the amplitude at the wavemaker's frequency, a least-squares fit of the mean,
-    the first and the second harmonic to the gauge over [t0, t1). Unlike one wave's zero
-    up-crossing height, it does not move with the second harmonics' beat along the flume."""
-    import numpy as np
-    with open(os.path.join(run["dir"], "gauges.csv")) as f:
-        rows = list(csv.DictReader(f))
-    t = np.array([float(row["time"]) for row in rows])
-    z = np.array([float(row[gauge]) for row in rows])
-    keep = (t >= t0) & (t < t1)
-    w = 2 * math.pi / period * t[keep]
-    design = np.column_stack([np.ones_like(w), np.cos(w), np.sin(w), np.cos(2 * w), np.sin(2 * w)])
-    coef = np.linalg.lstsq(design, z[keep], rcond=None)[0]
-    return 2 * math.hypot(coef[1], coef[2])
 
 
 def group_velocity(period, depth):
@@ -160,7 +145,7 @@ def decay(a, runs):
                 rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |  |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1))
                 continue
             h = analyze(a, r, t0, t1)["columns"][g["name"]]["mean_height"]
-            h1 = first_harmonic_height(r, g["name"], t0, t1, wave["period"])
+            h1 = first_harmonic_height(r, g["name"], (t0, t1), wave["period"])  # the window holds two whole periods
             heights.append((g["name"], h, h1))
             rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) | %.3f |" % (
                 g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h, 100 * (h / wave["height"] - 1), h1))
