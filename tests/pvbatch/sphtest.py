@@ -31,6 +31,21 @@ def load(a, ns):
     LoadPlugin(a.plugin, remote=False, ns=ns)
 
 
+def white_render_view(size, time):
+    """A render view of size pixels at time with a plain white background (the screenshot tests
+    classify pixels by colour)."""
+    from paraview.simple import CreateView
+    view = CreateView("RenderView")
+    view.ViewSize = list(size)
+    view.ViewTime = time
+    view.Background = [1, 1, 1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:  # older ParaView: no palette
+        pass
+    return view
+
+
 def scene(a, name):
     return os.path.join(a.source_dir, "states", "scenes", name + ".json")
 

@@ -15,14 +15,7 @@ if "--child" in sys.argv:
     T.load(a, globals())
     shot = sys.argv[sys.argv.index("--child") + 1]
     src = SPHFlume(SceneFile=T.scene(a, "still_tank"), Backend="cpu", Threads=1, Dp=0.05, EndTime=0.1, OutputInterval=0.1)
-    view = CreateView("RenderView")
-    view.ViewSize = [300, 200]
-    view.ViewTime = 0.1
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
+    view = T.white_render_view([300, 200], 0.1)
     disp = Show(src, view)
     ColorBy(disp, None)
     disp.AmbientColor = disp.DiffuseColor = [0, 0, 1]

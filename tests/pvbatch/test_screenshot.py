@@ -23,15 +23,8 @@ px_per_m = H / (2 * scale)
 
 src = SPHFlume(SceneFile=path, Backend="cpu", Threads=1, Dp=dp, EndTime=t, OutputInterval=t)
 surface = SPHFreeSurface(Input=src)
-view = CreateView("RenderView")
-view.ViewSize = [W, H]
-view.ViewTime = t
+view = T.white_render_view([W, H], t)
 view.OrientationAxesVisibility = 0
-view.Background = [1, 1, 1]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
 view.UseFXAA = 0
 disp = Show(src, view)
 ColorBy(disp, ("POINTS", "Type"))
