@@ -116,9 +116,10 @@ int check(const sph::Scene& sc) {
   const sph::GeneratedScene g = sph::generateParticles(sc);
   const auto& ps = g.particles;
   const auto& k = g.constants;
-  const double dtSound = sc.physics.cfl * k.h / k.c0;
-  const double dtForce = sc.physics.cfl * std::sqrt(k.h / std::max(sc.physics.gravity, 1e-9));
-  const double dt = std::min(dtSound, dtForce);
+  // The run's own time-step rule, for water at rest: gravity the only acceleration.
+  sph::StepMaxima atRest;
+  atRest.maxAcc = float(sc.physics.gravity);
+  const double dt = sph::courantTimeStep(atRest, k.h, k.c0, sc.physics.cfl);
   std::cout << "scene " << sc.name << " (" << sc.sourcePath << ")\n"
             << "  particles " << ps.size() << ": fluid " << ps.countOfType(sph::kParticleFluid) << ", fixed boundary "
             << ps.countOfType(sph::kParticleFixed) << ", moving boundary " << ps.countOfType(sph::kParticleMoving) << "\n"

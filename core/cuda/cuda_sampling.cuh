@@ -28,9 +28,8 @@ __global__ void probePressureKernel(const DeviceState s, K kern, int probes, con
                                     double* __restrict__ out) {
   const int t = blockIdx.x * blockDim.x + threadIdx.x;
   if (t >= probes) return;
-  double num, den;
-  probeSumsAt(s, kern, px[t], pz[t], num, den);
-  out[t] = den > 0.0 ? num / den : CUDART_NAN;
+  const ShepardPressure sum = probeSumsAt(s, kern, px[t], pz[t]);
+  out[t] = sum.dry() ? CUDART_NAN : sum.value();
 }
 
 }  // namespace sph::cuda

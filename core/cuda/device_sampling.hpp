@@ -5,6 +5,7 @@
 // (cuda_sampling.cuh).
 #include "device_grid.hpp"
 #include "sphflume/physics.hpp"
+#include "sphflume/sampling_sums.hpp"
 
 namespace sph::cuda {
 
@@ -50,15 +51,15 @@ SPH_HD double volumeFractionAt(const SortedState<Pos, Vrp>& s, const K& kern, do
   forStencil(s, float(x), float(z), [&](unsigned j) {
     const double r2 = distance2(s, j, x, z);
     const float rho = s.vrp[j].z;
-    if (r2 < s.support2) c += double(s.mass / (rho < 0.f ? -rho : rho)) * kern.W(float(std::sqrt(r2)));
+    if (r2 < s.support2) c += volumeFractionTerm(s.mass / (rho < 0.f ? -rho : rho), kern.W(float(std::sqrt(r2))));
   });
   return c;
 }
 
-// Shepard-normalised fluid pressure sum P_j V_j W / sum V_j W; den = 0 when no fluid is within 2h.
+// Shepard-normalised fluid pressure at (x, z) (dry when no fluid is within 2h).
 template <class Pos, class Vrp, class K>
-SPH_HD void probeSumsAt(const SortedState<Pos, Vrp>& s, const K& kern, double x, double z, double& num, double& den) {
-  num = den = 0.0;
+SPH_HD ShepardPressure probeSumsAt(const SortedState<Pos, Vrp>& s, const K& kern, double x, double z) {
+  ShepardPressure sum;
   forStencil(s, float(x), float(z), [&](unsigned j) {
     const float rho = s.vrp[j].z;
     if (!(rho > 0.f)) return;  // boundary particles carry a negative density
@@ -66,10 +67,9 @@ SPH_HD void probeSumsAt(const SortedState<Pos, Vrp>& s, const K& kern, double x,
     if (r2 >= s.support2) return;
     const float w = kern.W(float(std::sqrt(r2)));
     if (w <= 0.f) return;
-    const double v = double(s.mass / rho) * w;
-    num += double(pressureFromDensity(rho, s.rho0, s.B)) * v;
-    den += v;
+    sum.add(pressureFromDensity(rho, s.rho0, s.B), s.mass / rho, w);
   });
+  return sum;
 }
 
 }  // namespace sph::cuda

@@ -1,7 +1,9 @@
 #include "sphflume/gauges.hpp"
 
+#include "sphflume/feature_dispatch.hpp"
 #include "sphflume/level_scan.hpp"
 #include "sphflume/physics.hpp"
+#include "sphflume/sampling_sums.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,11 +47,6 @@ GaugeIndex::GaugeIndex(const ParticleView& particles, KernelKind kernel, double 
   for (size_t k = 0; k < byX_.size(); ++k) sortedX_[k] = p_.x[byX_[k] * p_.stride];
 }
 
-double GaugeIndex::kernelW(double r) const {
-  if (kernel_ == KernelKind::WendlandC2) return WendlandC2<2>::make(h_).W(float(r));
-  return CubicSpline<2>::make(h_).W(float(r));
-}
-
 template <class Visit>
 void GaugeIndex::forColumn(double x, Visit&& visit) const {
   const float lo = float(x - 2.0 * h_), hi = float(x + 2.0 * h_);
@@ -59,6 +56,19 @@ void GaugeIndex::forColumn(double x, Visit&& visit) const {
 }
 
 double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
+  double level = 0.0;
+  dispatchKernel<2>(kernel_, [&](auto k) { level = waterLevelWith(decltype(k)::type::make(h_), x, zMin, zMax); });
+  return level;
+}
+
+double GaugeIndex::probePressure(double x, double z) const {
+  double p = 0.0;
+  dispatchKernel<2>(kernel_, [&](auto k) { p = probePressureWith(decltype(k)::type::make(h_), x, z); });
+  return p;
+}
+
+template <class K>
+double GaugeIndex::waterLevelWith(const K& kern, double x, double zMin, double zMax) const {
   struct Near {
     float z, dx, volume;
   };
@@ -79,23 +89,22 @@ double GaugeIndex::waterLevel(double x, double zMin, double zMax) const {
     while (lo < near.size() && near[lo].z < z - reach) ++lo;
     double c = 0.0;
     for (size_t j = lo; j < near.size() && near[j].z <= z + reach; ++j)
-      c += near[j].volume * kernelW(std::hypot(double(near[j].dx), double(near[j].z) - z));
+      c += volumeFractionTerm(near[j].volume, kern.W(float(std::hypot(double(near[j].dx), double(near[j].z) - z))));
     if (scan.feed(z, c, zMax, level)) break;
   }
   return level;
 }
 
-double GaugeIndex::probePressure(double x, double z) const {
-  double num = 0.0, den = 0.0;
+template <class K>
+double GaugeIndex::probePressureWith(const K& kern, double x, double z) const {
+  ShepardPressure sum;
   forColumn(x, [&](unsigned j) {
     if (p_.isFluid && !p_.isFluid[j * p_.typeStride]) return;
-    const double w = kernelW(std::hypot(double(p_.x[j * p_.stride]) - x, double(p_.z[j * p_.stride]) - z));
-    if (w <= 0.0) return;
-    const double v = p_.mass / p_.density[j];
-    num += double(p_.pressure[j]) * v * w;
-    den += v * w;
+    const float w = kern.W(float(std::hypot(double(p_.x[j * p_.stride]) - x, double(p_.z[j * p_.stride]) - z)));
+    if (w <= 0.f) return;
+    sum.add(p_.pressure[j], p_.mass / p_.density[j], w);
   });
-  return den > 0.0 ? num / den : std::numeric_limits<double>::quiet_NaN();
+  return sum.dry() ? std::numeric_limits<double>::quiet_NaN() : sum.value();
 }
 
 double surgeFront(const ParticleSet<2>& ps, double h, int minNeighbours) {

@@ -92,16 +92,15 @@ TEST(DeviceSampling, GaugesAndProbesMatchGaugeIndexAfterParticlesStray) {
   }
   size_t wet = 0, dry = 0;
   for (const Probe& probe : sc.probes) {
-    double num, den;
-    probeSumsAt(state, kern, probe.point[0], probe.point[1], num, den);
+    const ShepardPressure sum = probeSumsAt(state, kern, probe.point[0], probe.point[1]);
     const double host = index.probePressure(probe.point[0], probe.point[1]);
-    ASSERT_EQ(den > 0.0, std::isfinite(host)) << probe.name;
-    if (!(den > 0.0)) {
+    ASSERT_EQ(!sum.dry(), std::isfinite(host)) << probe.name;
+    if (sum.dry()) {
       ++dry;
       continue;
     }
     ++wet;
-    EXPECT_NEAR(num / den, host, 1e-3 + 1e-6 * std::fabs(host)) << probe.name;
+    EXPECT_NEAR(sum.value(), host, 1e-3 + 1e-6 * std::fabs(host)) << probe.name;
   }
   EXPECT_GT(wet, 10u);  // probes below the surface, on the plates' faces
   EXPECT_GT(dry, 0u);   // and some above it, where NaN is the answer

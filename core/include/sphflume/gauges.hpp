@@ -60,7 +60,10 @@ class GaugeIndex {
  private:
   template <class Visit>
   void forColumn(double x, Visit&& visit) const;
-  double kernelW(double r) const;
+  template <class K>
+  double waterLevelWith(const K& kern, double x, double zMin, double zMax) const;
+  template <class K>
+  double probePressureWith(const K& kern, double x, double z) const;
 
   ParticleView p_;
   KernelKind kernel_;
