@@ -30,6 +30,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.normpath(os.path.join(HERE, "..", "..", "states", "scenes", "standing_wave.json"))
 LENGTH, DEPTH, GRAVITY = 1.0, 0.5, 9.81
 C0_COEFFICIENT = 10.0  # the scene's, as the flume scenes
+FLUME_SCHEME = ["physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"]
 # name: (what it is, overrides)
 CASES = {
     "baseline": ("the seed's scheme: alpha 0.01, h/dp 1.5, delta-SPH (Fourtakas)", []),
@@ -45,8 +46,13 @@ CASES = {
     "mdbc": ("alpha 0.01, mDBC walls (English et al. 2021)", ["physics.boundary=mdbc"]),
     "mdbc_alpha0": ("alpha 0, mDBC walls", ["physics.alpha=0", "physics.boundary=mdbc"]),
     "mdbc_h2": ("alpha 0.01, h/dp 2, mDBC walls", ["physics.h_over_dp=2", "physics.boundary=mdbc"]),
-    "mdbc_laminar1e-6_h2": ("laminar nu 1e-6, h/dp 2, mDBC walls",
-                            ["physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"]),
+    "mdbc_laminar1e-6_h2": ("laminar nu 1e-6, h/dp 2, mDBC walls (the flume scenes' scheme)", FLUME_SCHEME),
+    # What is left of the flume scheme's loss: each of its remaining numerical knobs in turn.
+    "flume_delta0.05": ("the flume scheme, delta 0.05", FLUME_SCHEME + ["physics.delta_sph.coefficient=0.05"]),
+    "flume_renormalized": ("the flume scheme, renormalised delta-SPH", FLUME_SCHEME + ["physics.delta_sph.correction=renormalized"]),
+    "flume_shifting": ("the flume scheme with shifting (Lind, A = 2)", FLUME_SCHEME + ["physics.shifting.enabled=true"]),
+    "flume_cfl0.1": ("the flume scheme, CFL 0.1", FLUME_SCHEME + ["physics.cfl=0.1"]),
+    "flume_c0x20": ("the flume scheme, c0 = 20 sqrt(g d)", FLUME_SCHEME + ["physics.c0_coefficient=20"]),
 }
 
 
