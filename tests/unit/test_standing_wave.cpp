@@ -30,8 +30,10 @@ HeightDecay standingWaveDecay(const std::vector<std::string>& options) {
   Simulation sim(sc, BackendChoice{"cpu", 0});
   sim.advanceTo(sc.run.endTime);
   const HeightDecay d = heightDecay(sim.samples().column(0), sim.samples().column("left"), 1.0, sc.run.endTime);
+  std::string label;
+  for (const std::string& s : options) label += (label.empty() ? "" : " ") + s;
   std::printf("%-60s rate %.4f +- %.4f 1/s, %.1f %% per period (H %.4f -> %.4f m over %d waves)\n",
-              options.empty() ? "(scene as it is)" : options.back().c_str(), d.rate, d.rateError, 100 * d.lossPerPeriod,
+              options.empty() ? "(scene as it is)" : label.c_str(), d.rate, d.rateError, 100 * d.lossPerPeriod,
               d.firstHeight, d.lastHeight, d.waves);
   return d;
 }
@@ -58,6 +60,26 @@ TEST(StandingWave, NumericalLossFallsWithMoreNeighbours) {
   const HeightDecay wide = standingWaveDecay({"physics.alpha=0", "physics.h_over_dp=2"});
   EXPECT_GT(narrow.rate, 0.0);
   EXPECT_LT(wide.rate, 0.75 * narrow.rate);
+}
+
+// The flume scenes' scheme (mDBC walls, laminar nu 1e-6, h/dp 2) against the seed's (DBC, alpha
+// 0.01, h/dp 1.5), both at dp 0.02: measured here (2 threads) 2.0 and 9.2 % per period (rates
+// 0.017 and 0.086 1/s). The flume scheme's loss is numerical (Lamb's part is 2e-5 1/s), so it
+// must fall with dp, as it does from 0.04 (0.031 +- 0.005 1/s) to 0.02 (and to 0.011 at 0.01,
+// tests/bench/NOTES_WAVES.md): a loss that grew or stalled as dp shrinks is the flume's old
+// failure (issue 10). The one-third bound leaves room for 1.6x the measured rate.
+TEST(StandingWave, FlumeSchemeLosesAFifthOfTheSeedsAndLessAtFinerDp) {
+  const std::vector<std::string> flume = {"physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"};
+  auto at = [](std::vector<std::string> options, double dp) {
+    options.insert(options.begin(), "dp=" + std::to_string(dp));
+    return options;
+  };
+  const HeightDecay seed = standingWaveDecay(at({}, 0.02));
+  const HeightDecay coarse = standingWaveDecay(at(flume, 0.04));
+  const HeightDecay fine = standingWaveDecay(at(flume, 0.02));
+  EXPECT_GT(fine.rate, 0.0);
+  EXPECT_LT(fine.rate, seed.rate / 3.0);
+  EXPECT_LT(fine.rate, coarse.rate);
 }
 
 }  // namespace
