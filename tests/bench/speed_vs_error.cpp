@@ -12,9 +12,9 @@
 // rejects (a piston thinner than 2h at a large h/dp) a row with no particles; an option equal
 // to the scene's own setting is not run again, its baseline row stands for it.
 //   speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto]
-//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]
+//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--cases LIST]
 // Defaults: cpu, one thread. LIST is comma-separated, coarse to fine; --skip-finest drops the
-// last dp of each list.
+// last dp of each list; --cases runs only the cases named (e.g. standing_wave).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +25,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "sphflume/martin_moyce.hpp"
@@ -71,21 +72,30 @@ struct Row {
 
 // The settings the options vary, so a baseline row says what it is the baseline of.
 std::string describe(const PhysicsSettings& p) {
-  char text[200];
-  std::snprintf(text, sizeof text, "baseline: %s h/dp %.3g c0 coefficient %g cfl %g delta-SPH %s",
+  char text[300];
+  std::snprintf(text, sizeof text, "baseline: %s h/dp %.3g c0 coefficient %g cfl %g delta-SPH %s %s %g %s walls%s",
                 p.kernel == KernelKind::CubicSpline ? "cubic" : "wendland", p.hOverDp, p.c0Coefficient, p.cfl,
-                p.densityDiffusion == DensityDiffusion::Off ? "off" : p.densityDiffusion == DensityDiffusion::Hydrostatic ? "on" : "renormalized");
+                p.densityDiffusion == DensityDiffusion::Off ? "off" : p.densityDiffusion == DensityDiffusion::Hydrostatic ? "on" : "renormalized",
+                p.viscosity == ViscosityModel::Laminar ? "laminar nu" : "alpha", p.viscosity == ViscosityModel::Laminar ? p.nu : p.alpha,
+                p.boundary == BoundaryModel::Modified ? "mDBC" : "DBC", p.shifting ? " shifting" : "");
   return text;
 }
 
+// Every setting an option can change (a missing one made 'shifting' look like the scene's own).
 bool sameOptions(const PhysicsSettings& a, const PhysicsSettings& b) {
-  return a.kernel == b.kernel && a.hOverDp == b.hOverDp && a.c0Coefficient == b.c0Coefficient && a.cfl == b.cfl &&
-         a.densityDiffusion == b.densityDiffusion && a.viscosity == b.viscosity && a.alpha == b.alpha && a.nu == b.nu;
+  auto key = [](const PhysicsSettings& p) {
+    return std::tie(p.kernel, p.hOverDp, p.c0, p.c0Coefficient, p.viscosity, p.alpha, p.nu, p.densityDiffusion, p.deltaCoefficient, p.cfl,
+                    p.shifting, p.shiftingCoefficient, p.shiftingSurfaceDivergence, p.gravity, p.rho0, p.boundary);
+  };
+  return key(a) == key(b);
 }
 
+// An option is one override or several joined by ';' (a scheme is several settings at once).
 Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::string& option) {
   std::vector<Override> overrides{parseOverride("dp=" + std::to_string(dp))};
-  if (!option.empty()) overrides.push_back(parseOverride(option));
+  std::stringstream parts(option);
+  for (std::string part; std::getline(parts, part, ';');)
+    if (!part.empty()) overrides.push_back(parseOverride(part));
   return readScene(dir + "/" + c.scene + ".json", overrides);
 }
 
@@ -150,7 +160,8 @@ std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std:
   // The wave-height remedies of issue 10, on the standing wave.
   const char* waveOptions[] = {"physics.alpha=0", "physics.h_over_dp=2.0", "physics.viscosity=laminar",
                                "physics.delta_sph.correction=renormalized", "physics.shifting.enabled=true",
-                               "physics.cfl=0.1"};
+                               "physics.cfl=0.1", "physics.boundary=mdbc",
+                               "physics.viscosity=laminar;physics.nu=1e-6;physics.h_over_dp=2;physics.boundary=mdbc"};
   if (quick) {
     damDp.resize(std::min<size_t>(damDp.size(), 2));
     flumeDp.resize(std::min<size_t>(flumeDp.size(), 1));
@@ -181,11 +192,12 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto] "
-                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]\n");
+                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--cases dam_break,flume,standing_wave]\n");
     return 2;
   }
   const std::string dir = argv[1], outPath = argv[2];
   bool quick = false, skipFinest = false;
+  std::string onlyCases;  // ",a,b,": run only these cases (all when empty)
   BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
   std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.25, 0.2, 0.15}, waveDp{0.04, 0.02};
   for (int i = 3; i < argc; ++i) {
@@ -198,6 +210,7 @@ int main(int argc, char** argv) {
     else if (a == "--dam-dp" && hasValue) damDp = parseList(argv[++i]);
     else if (a == "--flume-dp" && hasValue) flumeDp = parseList(argv[++i]);
     else if (a == "--wave-dp" && hasValue) waveDp = parseList(argv[++i]);
+    else if (a == "--cases" && hasValue) onlyCases = std::string(",") + argv[++i] + ",";
     else {
       std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
       return 2;
@@ -206,7 +219,10 @@ int main(int argc, char** argv) {
   const Case dam{"dam_break", "dam_break", "mean |Z-Z_MM|/Z_MM", damBreakFrontError};
   const Case flume{"flume", "flume_short", "|H_L1-H|/H", flumeHeightError};
   const Case wave{"standing_wave", "standing_wave", "height lost per period", standingWaveLoss};
-  const std::vector<Job> jobs = plan(dam, flume, wave, damDp, flumeDp, waveDp, quick, skipFinest);
+  std::vector<Job> jobs = plan(dam, flume, wave, damDp, flumeDp, waveDp, quick, skipFinest);
+  if (!onlyCases.empty())
+    jobs.erase(std::remove_if(jobs.begin(), jobs.end(), [&](const Job& j) { return onlyCases.find(std::string(",") + j.c->name + ",") == std::string::npos; }),
+               jobs.end());
 
   std::ofstream out(outPath);
   if (!out) {

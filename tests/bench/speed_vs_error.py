@@ -3,7 +3,8 @@
 
   speed_vs_error.py [--csv CSV] [--out DIR]
   speed_vs_error.py --run BUILD/tests/bench/speed_vs_error [--backend cpu|cuda|auto] [--threads N]
-                    [--quick] [--skip-finest] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--out DIR]
+                    [--quick] [--skip-finest] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]
+                    [--cases LIST] [--out DIR]
 
 With --run it first runs the sweep into DIR/speed_vs_error.csv (on a GPU backend the dp lists
 default to the finer ones of issue 6); then it writes DIR/speed_vs_error.png and
@@ -53,12 +54,14 @@ def parse_args():
     p.add_argument("--dam-dp")
     p.add_argument("--flume-dp")
     p.add_argument("--wave-dp")
+    p.add_argument("--cases", help="comma-separated cases to run (default all): " + ", ".join(CASES))
     return p.parse_args()
 
 
 def run_sweep(args, csv_path):
     cmd = [args.run, SCENES, csv_path, "--backend", args.backend, "--threads", str(args.threads)]
     cmd += ["--quick"] * args.quick + ["--skip-finest"] * args.skip_finest
+    cmd += ["--cases", args.cases] if args.cases else []
     gpu = args.backend != "cpu"
     for case, flag in (("dam_break", "--dam-dp"), ("flume", "--flume-dp"), ("standing_wave", "--wave-dp")):
         dps = getattr(args, flag[2:].replace("-", "_")) or (GPU_DP[case] if gpu else None)
