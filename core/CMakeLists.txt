@@ -5,6 +5,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(sphflume_core STATIC
   src/cpu_backend.cpp
   src/expression.cpp
+  src/fluid_audit.cpp
   src/gauges.cpp
   src/generate.cpp
   src/scene_reader.cpp

@@ -17,6 +17,7 @@
 #include "fault_injection.hpp"
 #include "outcome.hpp"
 #include "sphflume/resume.hpp"
+#include "sphflume/fluid_audit.hpp"
 #include "sphflume/frame_writer.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"
@@ -179,6 +180,29 @@ nlohmann::json profileJson(const sph::RunProfile& p) {
   return j;
 }
 
+// The fluid audit of the run's last state, on stderr and in the summary; a particle lost, beyond
+// the domain or inside a solid (a leak through a wall or a plate), or a volume past its bound,
+// is a warning the summary keeps.
+nlohmann::json auditJson(const sph::Simulation& sim, const sph::FluidAudit& a, nlohmann::json& warnings) {
+  const double change = a.volume / sim.initialFluidVolume() - 1.0;
+  const double bound = sph::fluidVolumeBound(sim.scene().physics.gravity, sim.constants().depth, sim.constants().c0);
+  const bool intact = a.missing == 0 && a.outsideDomain == 0 && a.insideSolid == 0 && std::fabs(change) <= bound;
+  std::ostringstream text;
+  text << "fluid audit at t = " << sim.time() << " s: " << a.missing << " missing, " << a.outsideDomain << " outside the domain, "
+       << a.insideSolid << " inside a solid, volume " << std::showpos << std::setprecision(3) << 100.0 * change << std::noshowpos
+       << " % (bound " << 100.0 * bound << " %)";
+  if (intact) {
+    std::cerr << "sphflume: " << text.str() << "\n";
+  } else {
+    const std::string w = text.str() + ": the fluid is not intact (a leak through a wall or plate, a lost particle or a density drift); "
+                                       "do not trust the results, try a smaller dp or CFL";
+    std::cerr << "sphflume: warning: " << w << "\n";
+    warnings.push_back(w);
+  }
+  return {{"intact", intact},       {"missing", a.missing},         {"outside_domain", a.outsideDomain},
+          {"inside_solid", a.insideSolid}, {"volume_change", change}, {"volume_bound", bound}};
+}
+
 void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const Outcome& o) {
   const double particleSteps = double(sim.particleCount()) * double(sim.steps());
   nlohmann::json s = outcomeJson(sim.scene(), o);
@@ -201,12 +225,14 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["interactions_per_step"] = sim.interactionsPerStep();
   s["sample_seconds"] = sim.sampleSeconds();
   s["volume_initial"] = sim.initialFluidVolume();
+  s["warnings"] = sim.scene().warnings;
   try {
-    s["volume_final"] = sim.fluidVolume();
+    const sph::FluidAudit audit = sph::auditFluid(sim.scene(), sim.freshParticles(), sim.time(), sim.constants().mass);
+    s["volume_final"] = audit.volume;
+    s["fluid_audit"] = auditJson(sim, audit, s["warnings"]);
   } catch (const std::exception&) {  // the backend that failed cannot hand its particles back
     s["volume_final"] = nullptr;
   }
-  s["warnings"] = sim.scene().warnings;
   sph::RunProfile prof;
   if (sim.profile(prof)) s["profile"] = profileJson(prof);
   try {

@@ -34,6 +34,10 @@ expect 0 "results in" -- "$sphflume" run "$scenes/dam_break.json" --backend cpu 
 for key in backend device particles fluid_particles steps sim_time wall_s particle_steps_per_s volume_initial volume_final; do
   grep -q "\"$key\"" "$tmp/r/summary.json" || { echo "FAIL: summary lacks $key"; fail=1; }
 done
+# Every run ends with the fluid audit (fluid_audit.hpp): on stderr, and intact in the summary.
+grep -q "fluid audit at t = .*: 0 missing, 0 outside the domain, 0 inside a solid" "$tmp/err" || { echo "FAIL: no fluid audit on stderr"; cat "$tmp/err"; fail=1; }
+python3 -c "import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))['fluid_audit']['intact'] is True else 1)" "$tmp/r/summary.json" \
+  || { echo "FAIL: summary's fluid_audit is not intact"; cat "$tmp/r/summary.json"; fail=1; }
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
 # SIGTERM (a batch system's time limit) ends the run with what it computed written out.
 # The run is far longer than the test waits, and the signal goes only once it reports progress,
