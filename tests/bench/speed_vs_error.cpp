@@ -135,6 +135,13 @@ std::vector<double> parseList(const std::string& text) {
   return v;
 }
 
+std::vector<std::string> parseNames(const std::string& text) {
+  std::vector<std::string> v;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) v.push_back(item);
+  return v;
+}
+
 struct Job {
   const Case* c;
   double dp;
@@ -197,7 +204,7 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1], outPath = argv[2];
   bool quick = false, skipFinest = false;
-  std::string onlyCases;  // ",a,b,": run only these cases (all when empty)
+  std::vector<std::string> onlyCases;  // run only these cases (all when empty)
   BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
   std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.25, 0.2, 0.15}, waveDp{0.04, 0.02};
   for (int i = 3; i < argc; ++i) {
@@ -210,7 +217,7 @@ int main(int argc, char** argv) {
     else if (a == "--dam-dp" && hasValue) damDp = parseList(argv[++i]);
     else if (a == "--flume-dp" && hasValue) flumeDp = parseList(argv[++i]);
     else if (a == "--wave-dp" && hasValue) waveDp = parseList(argv[++i]);
-    else if (a == "--cases" && hasValue) onlyCases = std::string(",") + argv[++i] + ",";
+    else if (a == "--cases" && hasValue) onlyCases = parseNames(argv[++i]);
     else {
       std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
       return 2;
@@ -219,10 +226,14 @@ int main(int argc, char** argv) {
   const Case dam{"dam_break", "dam_break", "mean |Z-Z_MM|/Z_MM", damBreakFrontError};
   const Case flume{"flume", "flume_short", "|H_L1-H|/H", flumeHeightError};
   const Case wave{"standing_wave", "standing_wave", "height lost per period", standingWaveLoss};
+  for (const std::string& name : onlyCases)
+    if (name != dam.name && name != flume.name && name != wave.name) {
+      std::fprintf(stderr, "speed_vs_error: --cases: no case '%s' (the cases: %s, %s, %s)\n", name.c_str(), dam.name, flume.name, wave.name);
+      return 2;
+    }
   std::vector<Job> jobs = plan(dam, flume, wave, damDp, flumeDp, waveDp, quick, skipFinest);
-  if (!onlyCases.empty())
-    jobs.erase(std::remove_if(jobs.begin(), jobs.end(), [&](const Job& j) { return onlyCases.find(std::string(",") + j.c->name + ",") == std::string::npos; }),
-               jobs.end());
+  auto unwanted = [&](const Job& j) { return !onlyCases.empty() && std::find(onlyCases.begin(), onlyCases.end(), j.c->name) == onlyCases.end(); };
+  jobs.erase(std::remove_if(jobs.begin(), jobs.end(), unwanted), jobs.end());
 
   std::ofstream out(outPath);
   if (!out) {

@@ -68,7 +68,7 @@ TEST(StandingWave, NumericalLossFallsWithMoreNeighbours) {
 // must fall with dp, as it does from 0.04 (0.031 +- 0.005 1/s) to 0.02 (and to 0.011 at 0.01,
 // tests/bench/NOTES_WAVES.md): a loss that grew or stalled as dp shrinks is the flume's old
 // failure (issue 10). The one-third bound leaves room for 1.6x the measured rate.
-TEST(StandingWave, FlumeSchemeLosesAFifthOfTheSeedsAndLessAtFinerDp) {
+TEST(StandingWave, FlumeSchemeLosesUnderAThirdOfTheSeedsAndLessAtFinerDp) {
   const std::vector<std::string> flume = {"physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"};
   auto at = [](std::vector<std::string> options, double dp) {
     options.insert(options.begin(), "dp=" + std::to_string(dp));
