@@ -18,7 +18,8 @@ add_library(sphflume_core STATIC
   src/simulation_state.cpp
   src/checkpoint.cpp
   src/resume.cpp
-  src/martin_moyce.cpp)
+  src/martin_moyce.cpp
+  src/plate_forces.cpp)
 target_include_directories(sphflume_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The code version a checkpoint records: the git revision at build time, not at configure time.
 set(sphflume_version_header ${CMAKE_CURRENT_BINARY_DIR}/generated/sphflume/code_version.hpp)

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The seed's study converged in dp (issue 12): Kt and run-up of breakwater A and B at several
-dp, with the Richardson-extrapolated value and its uncertainty, and whether the A/B
+"""The seed's study converged in dp (issue 12): Kt, run-up and plate forces of breakwater A and B
+at several dp, with the Richardson-extrapolated value and its uncertainty, and whether the A/B
 difference survives resolution.
 
     /usr/bin/python3 states/convergence_report.py RUN_DIR... [--window 21.6 29.6]
@@ -11,7 +11,9 @@ of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/
 Runs are grouped by dp; at each dp Kt = H_t(breakwater) / H_t(flume_empty) at the gauge
 'transmitted' (zero up-crossing mean height over the window, `sphflume analyze`), and Kt1,
 the same ratio of the first harmonics (2 a1 at the paddle frequency), which the harmonics
-that one wave's height carries do not move.
+that one wave's height carries do not move. The plate forces are the net horizontal force on
+each row (N/m, upstream face less downstream face, from the face probes through `sphflume
+analyze --plate-forces`): its largest value over the window and its first harmonic's amplitude.
 
 With three dp at a constant ratio r the observed order is p = ln((f3 - f2) / (f2 - f1)) / ln r
 (f1 the finest), the extrapolated value f1 + (f1 - f2) / (r^p - 1), and the uncertainty Roache's
@@ -85,13 +87,28 @@ def find_runs(roots):
     return runs
 
 
-def analyze(sphflume, run, window):
-    cmd = [sphflume, "analyze", os.path.join(run["dir"], "gauges.csv"), "--from", "%g" % window[0], "--to", "%g" % window[1]]
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)["columns"]
+def analyze(sphflume, run, window, extra=()):
+    cmd = [sphflume, "analyze", os.path.join(run["dir"], "gauges.csv"), "--from", "%g" % window[0], "--to", "%g" % window[1]] + list(extra)
+    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def scene_path(scene):
+    return os.path.join(REPO, "states", "scenes", scene + ".json")
+
+
+def plate_forces(sphflume, run, window):
+    """{row: {"max": largest net force, "first_harmonic": its amplitude}} (N/m), or {} when the
+    run's samples have no face probes (a scene without face_probe_spacing, an older run)."""
+    try:
+        forces = analyze(sphflume, run, window, ["--scene", scene_path(run["scene"]), "--plate-forces"])["plate_forces"]
+    except subprocess.CalledProcessError as e:
+        print("convergence_report: %s: no plate forces (%s)" % (run["dir"], e.stderr.strip()), file=sys.stderr)
+        return {}
+    return {row: {"max": f["net"]["max"], "first_harmonic": f["net"].get("first_harmonic")} for row, f in forces.items()}
 
 
 def read_scene(scene):
-    with open(os.path.join(REPO, "states", "scenes", scene + ".json")) as f:
+    with open(scene_path(scene)) as f:
         return json.load(f)
 
 
@@ -118,8 +135,7 @@ def first_harmonic_height(run, gauge, window, period):
 
 
 def measure(a, runs):
-    """{variant: [(dp, Kt, Kt of the first harmonic, run-up)]} from the runs whose window lies
-    inside their run."""
+    """{variant: [{dp, kt, kt1, runup, forces}]} from the runs whose window lies inside their run."""
     by_dp = {}
     for r in runs:
         if r["end"] + 1e-6 < a.window[1]:
@@ -132,19 +148,32 @@ def measure(a, runs):
         if empty is None:
             print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed" % dp, file=sys.stderr)
             continue
-        h_empty = analyze(a.sphflume, empty, a.window)["transmitted"]["mean_height"]
+        h_empty = analyze(a.sphflume, empty, a.window)["columns"]["transmitted"]["mean_height"]
         period = paddle_period(empty["scene"])
         h1_empty = first_harmonic_height(empty, "transmitted", a.window, period)
         for v in ("A", "B"):
             run = scenes.get("breakwater_" + v)
             if run is None:
                 continue
-            c = analyze(a.sphflume, run, a.window)
+            c = analyze(a.sphflume, run, a.window)["columns"]
             runup = c.get("runup_%s_row1" % v, {}).get("max")
-            table.setdefault(v, []).append((dp, c["transmitted"]["mean_height"] / h_empty,
-                                            first_harmonic_height(run, "transmitted", a.window, period) / h1_empty,
-                                            None if runup is None else runup - still_water_level(run["scene"])))
+            table.setdefault(v, []).append({"dp": dp, "kt": c["transmitted"]["mean_height"] / h_empty,
+                                            "kt1": first_harmonic_height(run, "transmitted", a.window, period) / h1_empty,
+                                            "runup": None if runup is None else runup - still_water_level(run["scene"]),
+                                            "forces": plate_forces(a.sphflume, run, a.window)})
     return table
+
+
+def quantities(rows):
+    """[(name, [(dp, value)])] of every quantity the rows carry: Kt, Kt1, run-up, and per row of
+    plates its peak net force and first-harmonic amplitude (kN/m)."""
+    out = [("Kt", [(r["dp"], r["kt"]) for r in rows]), ("Kt1", [(r["dp"], r["kt1"]) for r in rows]),
+           ("run-up (m)", [(r["dp"], r["runup"]) for r in rows if r["runup"] is not None])]
+    for row in sorted({k for r in rows for k in r["forces"]}):
+        for key, label in (("max", "peak net force"), ("first_harmonic", "net force, 1st harmonic")):
+            pts = [(r["dp"], r["forces"][row][key] / 1000.0) for r in rows if r["forces"].get(row, {}).get(key) is not None]
+            out.append(("%s %s (kN/m)" % (row, label), pts))
+    return [(name, pts) for name, pts in out if pts]
 
 
 def fmt(x, spec="%.3f"):
@@ -154,20 +183,21 @@ def fmt(x, spec="%.3f"):
 def report(a, table):
     lines = ["# Kt of the seed's study against dp", "",
              "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
-             "Kt1 is the same ratio of the first harmonics (2 a1 at the paddle frequency).", "",
-             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) |", "|---|---|---|---|---|"]
+             "Kt1 is the same ratio of the first harmonics (2 a1 at the paddle frequency). The plate forces are the net horizontal "
+             "force on each row (upstream face less downstream face, kN per metre of width): its peak over the window and the "
+             "amplitude of its first harmonic.", "",
+             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) | peak net force per row (kN/m) |", "|---|---|---|---|---|---|"]
     for v, rows in sorted(table.items()):
-        for dp, kt, kt1, runup in sorted(rows, reverse=True):
-            lines.append("| %s | %g | %.3f | %.3f | %s |" % (v, dp, kt, kt1, fmt(runup, "%.2f")))
+        for r in sorted(rows, key=lambda r: -r["dp"]):
+            forces = ", ".join("%s %.1f" % (row, f["max"] / 1000.0) for row, f in sorted(r["forces"].items())) or "-"
+            lines.append("| %s | %g | %.3f | %.3f | %s | %s |" % (v, r["dp"], r["kt"], r["kt1"], fmt(r["runup"], "%.2f"), forces))
     lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
     results = {}
     for v, rows in sorted(table.items()):
-        results[v] = richardson([(dp, kt) for dp, kt, _, _ in rows])
-        runups = [(dp, ru) for dp, _, _, ru in rows if ru is not None]
-        for what, res in (("Kt", results[v]), ("Kt1", richardson([(dp, kt1) for dp, _, kt1, _ in rows])),
-                          ("run-up (m)", richardson(runups) if runups else None)):
-            if res is None:
-                continue
+        for what, pts in quantities(rows):
+            res = richardson(pts)
+            if what == "Kt":
+                results[v] = res
             lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (v, what, fmt(res["finest"]), fmt(res["extrapolated"]), fmt(res["order"], "%.2f"),
                                                              fmt(res["uncertainty"]), res["note"]))
     if "A" in results and "B" in results:

@@ -19,6 +19,7 @@
 #include "sphflume/resume.hpp"
 #include "sphflume/fluid_audit.hpp"
 #include "sphflume/frame_writer.hpp"
+#include "sphflume/plate_forces.hpp"
 #include "sphflume/generate.hpp"
 #include "sphflume/simulation.hpp"
 #include "sphflume/wave_analysis.hpp"
@@ -41,10 +42,11 @@ const char* kUsageText =
     "           on SIGINT/SIGTERM and at the end of a run that checkpoints)\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
     "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3] [--harmonics G1,G2,G3,...]\n"
-    "                  [--scene SCENE.json]\n"
+    "                  [--scene SCENE.json] [--plate-forces]\n"
     "           wave statistics of each column (with the height decay rate H ~ exp(-rate t) when it has\n"
-    "           three whole waves) and, with gauges of the scene, Mansard-Funke reflection and\n"
-    "           the second harmonic split into its bound and free waves, as JSON\n"
+    "           three whole waves) and, with gauges of the scene, Mansard-Funke reflection,\n"
+    "           the second harmonic split into its bound and free waves and the horizontal forces\n"
+    "           on each breakwater row from its face probes (N/m), as JSON\n"
     "exit codes: 0 done, 2 bad command line or scene, 3 backend unavailable,\n"
     "            4 run stopped as unstable, 5 output not writable, 6 interrupted by SIGINT/SIGTERM,\n"
     "            7 out of host or device memory, 8 the backend failed during the run, 9 internal error\n"
@@ -62,6 +64,7 @@ struct Args {
   double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
   std::string reflection, sceneForAnalysis;  // analyze: three gauge names, the scene they are in
   std::string harmonics;                     // analyze: three or more gauge names for the bound/free split
+  bool plateForces = false;                  // analyze: forces on the scene's breakwater rows
 };
 
 Args parseArgs(int argc, char** argv) {
@@ -79,6 +82,10 @@ Args parseArgs(int argc, char** argv) {
     }
     if (flag == "--profile" && runs) {
       a.profile = true;
+      continue;
+    }
+    if (flag == "--plate-forces" && a.command == "analyze") {
+      a.plateForces = true;
       continue;
     }
     if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
@@ -349,6 +356,13 @@ int run(const Args& a, const sph::Scene& sc, const sph::Checkpoint* from = nullp
   return outcome.code;
 }
 
+// The scene's wavemaker, or null when it has none.
+const sph::PistonWave* wavemaker(const sph::Scene& sc) {
+  for (const sph::Solid& s : sc.solids)
+    if (s.motion && s.motion->wave) return &*s.motion->wave;
+  return nullptr;
+}
+
 // Named gauges of the analysed scene: their positions, their level series and the scene's
 // wavemaker wave (for its period and wavenumber).
 struct GaugeSet {
@@ -360,9 +374,7 @@ struct GaugeSet {
 GaugeSet gaugeSet(const Args& a, const std::string& option, const std::string& list, const sph::SampleTable& t) {
   if (a.sceneForAnalysis.empty()) throw std::invalid_argument(option + " needs --scene SCENE.json for the gauge positions and the wave");
   const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
-  const sph::PistonWave* wave = nullptr;
-  for (const sph::Solid& s : sc.solids)
-    if (s.motion && s.motion->wave) wave = &*s.motion->wave;
+  const sph::PistonWave* wave = wavemaker(sc);
   if (!wave) throw std::invalid_argument("scene " + a.sceneForAnalysis + " has no wavemaker to take the wave period from");
   GaugeSet set{{}, {}, wave->wave};
   std::stringstream names(list);
@@ -398,6 +410,40 @@ nlohmann::json secondHarmonic(const Args& a, const sph::SampleTable& t) {
           {"stokes_bound_amplitude", sph::stokesSecondHarmonic(g.wave)}};
 }
 
+// The extremes, the mean and (with a wavemaker) the first harmonic's amplitude of a force
+// series over the window.
+nlohmann::json forceStatistics(const std::vector<double>& time, const std::vector<double>& force, const Args& a,
+                               const sph::PistonWave* wave) {
+  double lo = INFINITY, hi = -INFINITY, sum = 0.0, first = INFINITY, last = -INFINITY;
+  int n = 0;
+  for (size_t i = 0; i < force.size(); ++i)
+    if (a.to <= a.from || (time[i] >= a.from && time[i] <= a.to)) {
+      lo = std::min(lo, force[i]), hi = std::max(hi, force[i]), sum += force[i], ++n;
+      first = std::min(first, time[i]), last = std::max(last, time[i]);
+    }
+  if (n == 0) throw std::invalid_argument("no samples between --from and --to");
+  nlohmann::json j = {{"max", hi}, {"min", lo}, {"mean", sum / n}};
+  // A harmonic fit over less than one period is ill-posed: then none is given.
+  const double spacing = n > 1 ? (last - first) / (n - 1) : 0.0;
+  if (wave && last - first + spacing >= wave->wave.period * (1 - 1e-9))
+    j["first_harmonic"] = sph::harmonicAmplitude(time, force, wave->wave.period, 1, a.from, a.to);
+  return j;
+}
+
+// Horizontal forces on each breakwater row of the scene (N/m), from its face probes.
+nlohmann::json plateForces(const Args& a, const sph::SampleTable& t) {
+  if (a.sceneForAnalysis.empty()) throw std::invalid_argument("--plate-forces needs --scene SCENE.json for the plates and their face probes");
+  const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
+  const sph::PistonWave* wave = wavemaker(sc);
+  const std::vector<double> time = t.column(0);
+  nlohmann::json out;
+  for (const sph::RowForces& f : sph::plateForces(sc, t))
+    out[f.name] = {{"upstream", forceStatistics(time, f.upstream, a, wave)},
+                   {"downstream", forceStatistics(time, f.downstream, a, wave)},
+                   {"net", forceStatistics(time, f.net, a, wave)}};
+  return out;
+}
+
 // Wave statistics (zero up-crossing) of every column of a gauges.csv, for scripts.
 int analyze(const Args& a) {
   const sph::SampleTable t = sph::readSampleTable(a.scene);
@@ -425,6 +471,7 @@ int analyze(const Args& a) {
   }
   if (!a.reflection.empty()) out["reflection"] = reflection(a, t);
   if (!a.harmonics.empty()) out["second_harmonic"] = secondHarmonic(a, t);
+  if (a.plateForces) out["plate_forces"] = plateForces(a, t);
   std::cout << out.dump(2) << "\n";
   return kOk;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "sphflume/scene.hpp"
+#include "sphflume/plate_forces.hpp"
 
 namespace sph {
 
@@ -343,15 +344,9 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
 }
 
 void addFaceProbes(Scene& sc, const Breakwater& bw, size_t row) {
-  const int count = int(std::floor((bw.zTop - bw.zBottom) / bw.faceProbeSpacing + 1e-9)) + 1;
   for (const bool upstream : {true, false}) {
     const double x = bw.rows[row] + (upstream ? -1.0 : 1.0) * (0.5 * bw.thickness + 0.5 * sc.dp);
-    for (int k = 0; k < count; ++k) {
-      const double z = bw.zBottom + k * bw.faceProbeSpacing;
-      std::ostringstream name;
-      name << bw.name << "_row" << row + 1 << (upstream ? "_up_z" : "_down_z") << std::fixed << std::setprecision(3) << z;
-      sc.probes.push_back({name.str(), {x, z}});
-    }
+    for (const double z : faceProbeHeights(bw)) sc.probes.push_back({faceProbeName(bw, row, upstream, z), {x, z}});
   }
 }
 
@@ -399,12 +394,12 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
                                  "(now " + fmt(sc.physics.hOverDp) + ") or a smaller dp");
     for (size_t k = 0; k < bw.rows.size(); ++k) {
       int plate = 0;
-      for (double z = bw.zBottom; z + bw.plateHeight <= bw.zTop + 1e-9; z += bw.plateHeight + bw.gap) {
+      for (const auto& [from, to] : plateSpans(bw)) {
         Solid s;
         s.name = bw.name + "_row" + std::to_string(k + 1) + "_plate" + std::to_string(++plate);
         s.shape.kind = Shape::Kind::Plate;
-        s.shape.from = {bw.rows[k], z};
-        s.shape.to = {bw.rows[k], z + bw.plateHeight};
+        s.shape.from = {bw.rows[k], from};
+        s.shape.to = {bw.rows[k], to};
         s.shape.thickness = bw.thickness;
         requireInside(s.shape, sc, where + " plate '" + s.name + "'");
         sc.solids.push_back(std::move(s));

@@ -39,6 +39,23 @@ grep -q "fluid audit at t = .*: 0 missing, 0 outside the domain, 0 inside a soli
 python3 -c "import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))['fluid_audit']['intact'] is True else 1)" "$tmp/r/summary.json" \
   || { echo "FAIL: summary's fluid_audit is not intact"; cat "$tmp/r/summary.json"; fail=1; }
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
+# Plate forces from the face probes: at t = 0 the water stands still, so the upstream face of
+# breakwater_B_quick's first row carries rho g times the depth integral over its wet plates,
+# 25 751 N/m (plates 3-3.5, 4-4.5, 5-5.5 m under 6 m of water), and both faces the same. The
+# lattice's rounding and the one-sided Shepard sums at the plate corners move the probes'
+# integral by +0.8 % at dp 0.125; 1.5 % bounds it.
+"$sphflume" run "$scenes/breakwater_B_quick.json" --threads 1 --set run.end_time=0.02 --out "$tmp/bw" >/dev/null 2>&1
+expect 0 '"B_row2"' -- "$sphflume" analyze "$tmp/bw/gauges.csv" --scene "$scenes/breakwater_B_quick.json" --plate-forces --to 0.001
+/usr/bin/python3 - "$tmp/out" <<'PY' || fail=1
+import json, sys
+f = json.load(open(sys.argv[1]))["plate_forces"]["B_row1"]
+up, net = f["upstream"]["mean"], f["net"]["mean"]
+ok = abs(up / 25751.25 - 1) < 0.015 and abs(net) < 1e-3 * up
+print(("ok" if ok else "FAIL") + ": still water's upstream force %.0f N/m (hydrostatic 25751), net %.1f" % (up, net))
+sys.exit(0 if ok else 1)
+PY
+expect 2 "needs --scene" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --plate-forces
+expect 2 "has no breakwater with face probes" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --scene "$scenes/flume_empty.json" --plate-forces
 # SIGTERM (a batch system's time limit) ends the run with what it computed written out.
 # The run is far longer than the test waits, and the signal goes only once it reports progress,
 # so a fast machine cannot finish before the signal and a slow one cannot be hit before it starts.

@@ -4,7 +4,8 @@
 Kt_A(dp) = 0.5 + 40 dp^2 and Kt_B(dp) = 0.7 + 20 dp (second and first order) must come back
 from synthetic gauge records (sine waves of those heights, through `sphflume analyze`) with
 the extrapolated 0.5 and 0.7 and orders 2 and 1; oscillating and two-level data must not be
-extrapolated."""
+extrapolated. The plate forces come back the same way: a uniform pressure on A's first row's
+upstream faces that gives a peak net force of 30 + 4000 dp^2 kN/m must extrapolate to 30."""
 import json
 import math
 import os
@@ -46,12 +47,21 @@ with tempfile.TemporaryDirectory() as tmp:
             os.makedirs(d)
             with open(os.path.join(d, "summary.json"), "w") as f:
                 json.dump({"scene": scene, "dp": dp, "sim_time": 30.0, "status": "done"}, f)
+            # Breakwater A's face probes every 0.1 m over 3-8 m (its ten plates 0.25 m tall, 2.5 m
+            # in all): on row 1's upstream faces P (1 + 0.5 sin wt), everywhere else 0.
+            probes = [] if scene != "breakwater_A" else [
+                ("A_row%d_%s_z%.3f" % (row, side, 3.0 + 0.1 * k), row == 1 and side == "up")
+                for row in (1, 2) for side in ("up", "down") for k in range(51)]
+            peak_force = (30.0 + 4000.0 * dp * dp) * 1000.0  # N/m
+            p0 = peak_force / (2.5 * 1.5)
             with open(os.path.join(d, "gauges.csv"), "w") as f:
-                f.write("time,transmitted,runup_A_row1,runup_B_row1\n")
+                f.write(",".join(["time", "transmitted", "runup_A_row1", "runup_B_row1"] + [n for n, _ in probes]) + "\n")
                 for k in range(1501):
                     t = 0.02 * k
-                    z = 6.0 + 0.5 * height * math.sin(2 * math.pi * t / period)
-                    f.write("%.2f,%.6f,%.6f,%.6f\n" % (t, z, 7.0, 7.2))
+                    wave = math.sin(2 * math.pi * t / period)
+                    z = 6.0 + 0.5 * height * wave
+                    pressure = "%.6f" % (p0 * (1 + 0.5 * wave))
+                    f.write(",".join(["%.2f" % t, "%.6f" % z, "7.0", "7.2"] + [pressure if loaded else "0" for _, loaded in probes]) + "\n")
     out = os.path.join(tmp, "convergence.md")
     p = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), tmp, "--sphflume", sphflume, "--out", out],
                        capture_output=True, text=True)
@@ -64,7 +74,13 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| 0.700 |" in b_kt and "| 1.00 |" in b_kt, "B: Kt extrapolated 0.700, order 1.00 (%s)" % b_kt)
     check("| 0.500 |" in a_kt1 and "| 2.00 |" in a_kt1, "A: the first harmonics' Kt1 the same for a pure sine (%s)" % a_kt1)
     check("survives resolution: it exceeds" in text, "the A/B difference (0.506 against 0.950) survives")
-    check("| A | 0.05 | 0.600 | 0.600 | 1.00 |" in text, "run-up of A is the record's 7.0 m less the still water's 6 m")
+    check("| A | 0.05 | 0.600 | 0.600 | 1.00 | A_row1 40.0, A_row2 0.0 |" in text,
+          "run-up of A is the record's 7.0 m less the still water's 6 m; row 1's peak net force 30 + 4000 dp^2 = 40 kN/m")
+    peak, harmonic = rows.get("A A_row1 peak net force (kN/m)", ""), rows.get("A A_row1 net force, 1st harmonic (kN/m)", "")
+    check("| 30.000 |" in peak and "| 2.00 |" in peak, "A row 1: peak net force extrapolated to 30 kN/m, order 2 (%s)" % peak)
+    check("| 10.000 |" in harmonic, "A row 1: the force's first harmonic, a third of its peak, extrapolated to 10 kN/m (%s)" % harmonic)
+    check("B A_row1 peak net force (kN/m)" not in rows and "| B | 0.05 | 1.700 | 1.700 | 1.20 | - |" in text,
+          "B's records have no face probes: no forces, the rest of its rows kept")
     bad = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), os.path.join(tmp, "nope"), "--sphflume", sphflume],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "no such folder" in bad.stderr, "a missing folder: exit 2, named")
