@@ -6,6 +6,8 @@ difference survives resolution.
     /usr/bin/python3 states/convergence_report.py RUN_DIR... [--window 21.6 29.6]
                      [--sphflume build/core/sphflume] [--out out/convergence.md]
 
+The table goes to --out, the plot of every quantity against dp beside it (convergence.png).
+
 Each RUN_DIR is searched for finished runs (a summary.json beside a gauges.csv): the folders
 of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/flume_report.py.
 Runs are grouped by dp; at each dp Kt = H_t(breakwater) / H_t(flume_empty) at the gauge
@@ -211,6 +213,41 @@ def report(a, table):
     return "\n".join(lines) + "\n"
 
 
+def plot(table, path):
+    """convergence.png: each quantity against dp per variant, with its extrapolated value at
+    dp = 0 and its uncertainty as an error bar."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    panels = {}
+    for v, rows in sorted(table.items()):
+        for what, pts in quantities(rows):
+            # One panel per quantity for both variants: Kt beside Kt1, a plate row's force by its row number.
+            key = "Kt" if what.startswith("Kt") else what[len(v) + 1:] if what.startswith(v + "_") else what
+            panels.setdefault(key, []).append((v, what, pts))
+    cols = min(3, len(panels))
+    rows = (len(panels) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(4.4 * cols, 3.4 * rows), squeeze=False)
+    for ax in axes.flat[len(panels):]:
+        ax.set_visible(False)
+    for ax, (key, series) in zip(axes.flat, sorted(panels.items())):
+        for v, what, pts in series:
+            pts = sorted(pts)
+            line, = ax.plot([d for d, _ in pts], [f for _, f in pts], "o-", label="%s %s" % (v, what.split(" (")[0]))
+            res = richardson(pts)
+            if res["extrapolated"] is not None:
+                ax.errorbar([0.0], [res["extrapolated"]], yerr=[res["uncertainty"]], fmt="s", color=line.get_color(), capsize=4)
+        ax.set_xlabel("dp (m)")
+        ax.set_xlim(left=-0.002)
+        ax.set_title(key, fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("The seed's study against dp (squares at dp = 0: Richardson-extrapolated, bars: uncertainty)", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", nargs="+", metavar="RUN_DIR")
@@ -230,8 +267,10 @@ def main():
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
         f.write(text)
+    png = os.path.splitext(a.out)[0] + ".png"
+    plot(table, png)
     print(text, end="")
-    print("convergence_report: written to", a.out)
+    print("convergence_report: written to", a.out, "and", png)
     return 0
 
 

@@ -81,6 +81,8 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| 10.000 |" in harmonic, "A row 1: the force's first harmonic, a third of its peak, extrapolated to 10 kN/m (%s)" % harmonic)
     check("B A_row1 peak net force (kN/m)" not in rows and "| B | 0.05 | 1.700 | 1.700 | 1.20 | - |" in text,
           "B's records have no face probes: no forces, the rest of its rows kept")
+    png = os.path.join(tmp, "convergence.png")
+    check(os.path.getsize(png) > 10000 if os.path.exists(png) else False, "the plot beside the table (%s)" % png)
     bad = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), os.path.join(tmp, "nope"), "--sphflume", sphflume],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "no such folder" in bad.stderr, "a missing folder: exit 2, named")
