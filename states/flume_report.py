@@ -113,10 +113,22 @@ def run_scene(a, scene, variant):
     return out, time.time() - start
 
 
-def analyze(a, out, scene):
+def analyze(a, out, scene, variant):
+    """The run's wave statistics, reflection and (for a breakwater) plate forces, with the scene
+    as the run resolved it (the report's overrides move the face probes with dp)."""
     cmd = [a.sphflume, "analyze", os.path.join(out, "gauges.csv"), "--from", str(a.window[0]), "--to", str(a.window[1]),
            "--reflection", "mf1,mf2,mf3", "--scene", os.path.join(SCENES, scene + ".json")]
+    for s in ["dp=%g" % a.dp] + scene_overrides(a, scene, variant):
+        cmd += ["--set", s]
+    if variant:
+        cmd.append("--plate-forces")
     return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+
+
+def peak_forces(stats):
+    """Each plate row's peak net horizontal force over the window, in words (kN/m)."""
+    rows = stats.get("plate_forces", {})
+    return ", ".join("%s %.1f" % (row.split("_")[-1], f["net"]["max"] / 1000.0) for row, f in sorted(rows.items())) or "-"
 
 
 def columns(path):
@@ -188,20 +200,21 @@ def quick(a):
         spec = read_scene(scene)
         a.dp, still, where = float(spec["dp"]), still_water_level(spec), places(spec)
         out, wall = run_scene(a, scene, v)
-        stats = analyze(a, out, scene)
+        stats = analyze(a, out, scene, v)
         c, refl = stats["columns"], stats["reflection"]
         kt = c["transmitted"]["mean_height"] / refl["incident_height"]
         runup = c["runup_%s_row1" % v]["max"] - still
         lines += ["# Variant %s, quick look (compact flume, dp = %g m, 22 s)" % (v, a.dp), "",
                   "| incident H_I (m) | reflected H_R (m) | Kr | transmitted H_t (m) | Kt = H_t/H_I | max transmitted H (m) "
-                  "| paper (m) | run-up H_P (m) | wall s |", "|---|---|---|---|---|---|---|---|---|",
-                  "| %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.0f |" % (
+                  "| paper (m) | run-up H_P (m) | peak net force (kN/m) | wall s |", "|---|---|---|---|---|---|---|---|---|---|",
+                  "| %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %s | %.0f |" % (
                       refl["incident_height"], refl["reflected_height"], refl["coefficient"],
                       c["transmitted"]["mean_height"], kt, c["transmitted"]["max_height"], PAPER_MAX_TRANSMITTED[v], runup,
-                      wall), "",
+                      peak_forces(stats), wall), "",
                   "Statistics over t = 14-22 s. H_I and H_R from gauges mf1-mf3 (%s) by Mansard & Funke; "
                   "H_t at %s. Run-up: highest level 2h upstream of the upstream row, "
-                  "above %g m. The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
+                  "above %g m. Peak net force: the largest horizontal force on each row of plates (upstream face less "
+                  "downstream face, from the face probes; `sphflume analyze --plate-forces`). The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
                   "--quick." % (where["mf"], where["transmitted"], still), "",
                   "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out),
                   ""]
@@ -225,7 +238,7 @@ def main():
     results = {}
     for scene, variant in [("flume_empty", "")] + [("breakwater_" + v, v) for v in a.variants]:
         out, wall = run_scene(a, scene, variant)
-        stats = analyze(a, out, scene)
+        stats = analyze(a, out, scene, variant)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)
         results[scene] = {"variant": variant, "out": out, "wall": wall, "stats": stats, "summary": summary,
@@ -237,8 +250,8 @@ def main():
              "dp = %g m, %g s simulated, statistics over t = %g-%g s (zero up-crossing, mean crest-to-trough)."
              % (a.dp, a.end_time, a.window[0], a.window[1]), "",
              "| run | particles | backend | wall s | H at L1 (m) | H transmitted (m) | Kt | max transmitted H (m) | paper max (m) "
-             "| run-up H_P row 1 (m) | Kr in front |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "| run-up H_P row 1 (m) | Kr in front | peak net force (kN/m) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for scene, r in results.items():
         c = r["stats"]["columns"]
         ht = c["transmitted"]["mean_height"]
@@ -246,14 +259,15 @@ def main():
         runup = c.get("runup_%s_row1" % r["variant"], {}).get("max")
         runup_text = "%.2f" % (runup - still) if runup is not None else "-"
         r["kt"] = kt
-        lines.append("| %s | %d | %s | %.0f | %.2f | %.2f | %.2f | %.2f | %s | %s | %.2f |" % (
+        lines.append("| %s | %d | %s | %.0f | %.2f | %.2f | %.2f | %.2f | %s | %s | %.2f | %s |" % (
             scene, r["summary"].get("particles", 0), r["summary"].get("backend", "?"), r["wall"], c["L1"]["mean_height"] or 0,
             ht or 0, kt, c["transmitted"]["max_height"] or 0, PAPER_MAX_TRANSMITTED.get(r["variant"], "-"), runup_text,
-            r["stats"]["reflection"]["coefficient"]))
+            r["stats"]["reflection"]["coefficient"], peak_forces(r["stats"])))
     lines += ["", "Kt = H_t / H_empty: the transmitted height divided by the height at the same gauge in the empty flume "
               "(same dp, same run), so numerical damping along the flume cancels. Run-up H_P: the highest water level 2h "
               "upstream of the upstream row, above still water (%g m). Kr: reflection coefficient from gauges mf1-mf3 "
-              "(%s; Mansard & Funke 1980)." % (still, where["mf"]), "",
+              "(%s; Mansard & Funke 1980). Peak net force: the largest horizontal force on each row of plates over the window "
+              "(upstream face less downstream face, from the face probes)." % (still, where["mf"]), "",
               "![hydrographs](hydrographs.png)", ""]
     plots(a, results)
     for v in a.variants:

@@ -84,7 +84,7 @@ def columns(table):
 def write_csv(path, cols, order=None):
     names = order or list(cols)
     with open(path, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")
         w.writerow(names)
         for r in range(len(cols[names[0]]) if names else 0):
             w.writerow(["%.9g" % cols[n][r] if isinstance(cols[n][r], float) else cols[n][r] for n in names])
@@ -342,11 +342,11 @@ def run(a):
     files = ["particles.pvd", "free_surface.pvd", "gauges.csv"]
     if plates and pressure_rows:
         with open(os.path.join(out, "plate_pressure.csv"), "w", newline="") as f:
-            w = csv.writer(f)
+            w = csv.writer(f, lineterminator="\n")
             w.writerow(["time", "row", "plate", "face", "x", "z", "pressure"])
             w.writerows([["%.9g" % v if isinstance(v, float) else v for v in r] for r in pressure_rows])
         with open(os.path.join(out, "plate_forces.csv"), "w", newline="") as f:
-            w = csv.writer(f)
+            w = csv.writer(f, lineterminator="\n")
             w.writerow(["time", "row", "force_upstream", "force_downstream", "net_force", "level_upstream", "level_downstream"])
             w.writerows([["%.9g" % v if isinstance(v, float) else v for v in r] for r in force_rows])
         files += ["plate_pressure.csv", "plate_forces.csv"]

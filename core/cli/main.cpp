@@ -42,7 +42,7 @@ const char* kUsageText =
     "           on SIGINT/SIGTERM and at the end of a run that checkpoints)\n"
     "  sphflume check SCENE.json [--set key=value]...\n"
     "  sphflume analyze GAUGES.csv [--from T0] [--to T1] [--reflection G1,G2,G3] [--harmonics G1,G2,G3,...]\n"
-    "                  [--scene SCENE.json] [--plate-forces]\n"
+    "                  [--scene SCENE.json [--set key=value]...] [--plate-forces]\n"
     "           wave statistics of each column (with the height decay rate H ~ exp(-rate t) when it has\n"
     "           three whole waves) and, with gauges of the scene, Mansard-Funke reflection,\n"
     "           the second harmonic split into its bound and free waves and the horizontal forces\n"
@@ -373,7 +373,7 @@ struct GaugeSet {
 
 GaugeSet gaugeSet(const Args& a, const std::string& option, const std::string& list, const sph::SampleTable& t) {
   if (a.sceneForAnalysis.empty()) throw std::invalid_argument(option + " needs --scene SCENE.json for the gauge positions and the wave");
-  const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
+  const sph::Scene sc = sph::readScene(a.sceneForAnalysis, a.overrides);
   const sph::PistonWave* wave = wavemaker(sc);
   if (!wave) throw std::invalid_argument("scene " + a.sceneForAnalysis + " has no wavemaker to take the wave period from");
   GaugeSet set{{}, {}, wave->wave};
@@ -433,7 +433,7 @@ nlohmann::json forceStatistics(const std::vector<double>& time, const std::vecto
 // Horizontal forces on each breakwater row of the scene (N/m), from its face probes.
 nlohmann::json plateForces(const Args& a, const sph::SampleTable& t) {
   if (a.sceneForAnalysis.empty()) throw std::invalid_argument("--plate-forces needs --scene SCENE.json for the plates and their face probes");
-  const sph::Scene sc = sph::readScene(a.sceneForAnalysis);
+  const sph::Scene sc = sph::readScene(a.sceneForAnalysis, a.overrides);
   const sph::PistonWave* wave = wavemaker(sc);
   const std::vector<double> time = t.column(0);
   nlohmann::json out;

@@ -30,11 +30,17 @@ SampleTable readSampleTable(const std::string& path) {
   if (!in) throw std::runtime_error("cannot open samples file '" + path + "'");
   SampleTable t;
   std::string line, cell;
-  if (!std::getline(in, line)) throw std::runtime_error("samples file '" + path + "' is empty");
+  // A file written with CRLF line ends (Python's csv module, a spreadsheet) reads the same.
+  auto nextLine = [&]() {
+    if (!std::getline(in, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!nextLine()) throw std::runtime_error("samples file '" + path + "' is empty");
   std::stringstream header(line);
   while (std::getline(header, cell, ',')) t.columns.push_back(cell);
   if (t.columns.empty() || t.columns[0] != "time") throw std::runtime_error("samples file '" + path + "' must start with a 'time' column");
-  for (size_t lineNo = 2; std::getline(in, line); ++lineNo) {
+  for (size_t lineNo = 2; nextLine(); ++lineNo) {
     if (line.empty()) continue;
     std::vector<double> row;
     std::stringstream ss(line);

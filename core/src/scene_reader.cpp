@@ -232,10 +232,10 @@ void readPhysics(FieldReader& r, Scene& sc) {
   } else {
     p.c0Coefficient = r.positive("c0_coefficient", p.c0Coefficient);
   }
-  p.viscosity = r.choice("viscosity", "artificial", {"artificial", "laminar"}) == "laminar" ? ViscosityModel::Laminar
-                                                                                           : ViscosityModel::Artificial;
-  if (p.viscosity == ViscosityModel::Laminar && r.has("alpha"))
-    sc.warnings.push_back(r.at("alpha") + " is not used: physics.viscosity is 'laminar' (it takes physics.nu)");
+  const std::string viscosity = r.choice("viscosity", "artificial", {"artificial", "laminar", "riemann"});
+  p.viscosity = viscosity == "laminar" ? ViscosityModel::Laminar : viscosity == "riemann" ? ViscosityModel::Riemann : ViscosityModel::Artificial;
+  if (p.viscosity != ViscosityModel::Artificial && r.has("alpha"))
+    sc.warnings.push_back(r.at("alpha") + " is not used: physics.viscosity is '" + viscosity + "' (it takes physics.nu)");
   if (p.viscosity == ViscosityModel::Artificial && r.has("nu"))
     sc.warnings.push_back(r.at("nu") + " is not used: physics.viscosity is 'artificial' (it takes physics.alpha)");
   p.alpha = r.inRange("alpha", p.alpha, 0.0, 1.0, "artificial viscosity is usually 0.01-0.1");
@@ -552,6 +552,8 @@ std::string schemeDescription(const PhysicsSettings& p) {
   std::ostringstream s;
   if (p.viscosity == ViscosityModel::Laminar) {
     s << "laminar viscosity nu " << p.nu << " m^2/s";
+  } else if (p.viscosity == ViscosityModel::Riemann) {
+    s << "Riemann solver (low-dissipation limiter), laminar viscosity nu " << p.nu << " m^2/s";
   } else {
     s << "artificial viscosity alpha " << p.alpha;
   }

@@ -160,7 +160,7 @@ void Simulation::step(double target) {
   const StepMaxima m = backend_->beginStep();
   if (m.fault != Fault::None) fail(m);
   double dt = courantTimeStep(m, h, c0, cfl);
-  if (scene_.physics.viscosity == ViscosityModel::Laminar && scene_.physics.nu > 0.0)
+  if (scene_.physics.viscosity != ViscosityModel::Artificial && scene_.physics.nu > 0.0)
     dt = std::min(dt, 0.125 * h * h / scene_.physics.nu);  // explicit diffusion limit (Morris et al. 1997)
   const double left = std::min(target, nextSample_) - time_;
   if (left <= dt) {

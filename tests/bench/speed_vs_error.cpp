@@ -76,7 +76,10 @@ std::string describe(const PhysicsSettings& p) {
   std::snprintf(text, sizeof text, "baseline: %s h/dp %.3g c0 coefficient %g cfl %g delta-SPH %s %s %g %s walls%s",
                 p.kernel == KernelKind::CubicSpline ? "cubic" : "wendland", p.hOverDp, p.c0Coefficient, p.cfl,
                 p.densityDiffusion == DensityDiffusion::Off ? "off" : p.densityDiffusion == DensityDiffusion::Hydrostatic ? "on" : "renormalized",
-                p.viscosity == ViscosityModel::Laminar ? "laminar nu" : "alpha", p.viscosity == ViscosityModel::Laminar ? p.nu : p.alpha,
+                p.viscosity == ViscosityModel::Laminar   ? "laminar nu"
+                : p.viscosity == ViscosityModel::Riemann ? "riemann nu"
+                                                         : "alpha",
+                p.viscosity == ViscosityModel::Artificial ? p.alpha : p.nu,
                 p.boundary == BoundaryModel::Modified ? "mDBC" : "DBC", p.shifting ? " shifting" : "");
   return text;
 }

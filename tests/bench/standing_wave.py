@@ -53,6 +53,9 @@ CASES = {
     "flume_shifting": ("the flume scheme with shifting (Lind, A = 2)", FLUME_SCHEME + ["physics.shifting.enabled=true"]),
     "flume_cfl0.1": ("the flume scheme, CFL 0.1", FLUME_SCHEME + ["physics.cfl=0.1"]),
     "flume_c0x20": ("the flume scheme, c0 = 20 sqrt(g d)", FLUME_SCHEME + ["physics.c0_coefficient=20"]),
+    # The Riemann solver's pressure (Zhang, Hu & Adams 2017) in place of the flume scheme's.
+    "riemann": ("Riemann solver's pressure, nu 1e-6, h/dp 2, mDBC, delta-SPH 0.1",
+                ["physics.viscosity=riemann", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"]),
 }
 
 
@@ -95,7 +98,7 @@ def expected_rate(summary, overrides):
     """Lamb's 2 nu k^2 for the case's viscosity (free-slip walls)."""
     k, _ = linear_mode()
     settings = dict(o.split("=", 1) for o in overrides)
-    if settings.get("physics.viscosity") == "laminar":
+    if settings.get("physics.viscosity") in ("laminar", "riemann"):
         nu = float(settings.get("physics.nu", 1e-6))
     else:
         alpha = float(settings.get("physics.alpha", 0.01))

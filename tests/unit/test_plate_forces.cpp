@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <iomanip>
 
 #include "sphflume/plate_forces.hpp"
 #include "sphflume/scene.hpp"
@@ -94,6 +96,24 @@ TEST(PlateForces, AMissingProbeIsNamedAndAPlainSceneRefused) {
   }
   const Scene plain = readScene(std::string(SPHFLUME_SCENES) + "/flume_empty.json");
   EXPECT_THROW(plateForces(plain, t), std::invalid_argument);
+}
+
+// pvbatch's gauges.csv came with CRLF line ends (Python's csv module): its last probe's name
+// carried the '\r' and the row's forces could not be formed.
+TEST(PlateForces, SamplesWithCrlfLineEndsReadAsWithLf) {
+  const Scene sc = seedScene();
+  const SampleTable t = oneSample(sc, [](bool up, double z) { return stillWater(up ? 6.0 : 5.5, z); });
+  const std::string path = ::testing::TempDir() + "crlf_gauges.csv";
+  {
+    std::ofstream f(path, std::ios::binary);
+    for (size_t c = 0; c < t.columns.size(); ++c) f << (c ? "," : "") << t.columns[c];
+    f << "\r\n";
+    for (size_t c = 0; c < t.rows[0].size(); ++c) f << (c ? "," : "") << std::setprecision(17) << t.rows[0][c];
+    f << "\r\n";
+  }
+  const SampleTable read = readSampleTable(path);
+  EXPECT_EQ(read.columns, t.columns);
+  EXPECT_NEAR(plateForces(sc, read).at(1).net[0], plateForces(sc, t).at(1).net[0], 1e-9);
 }
 
 }  // namespace

@@ -35,6 +35,8 @@ void dispatchFeatures(KernelKind kernel, DensityDiffusion diffusion, ViscosityMo
   auto withViscosity = [&](auto k, auto d) {
     if (viscosity == ViscosityModel::Laminar) {
       f(k, d, ViscosityTag<ViscosityModel::Laminar>{});
+    } else if (viscosity == ViscosityModel::Riemann) {
+      f(k, d, ViscosityTag<ViscosityModel::Riemann>{});
     } else {
       f(k, d, ViscosityTag<ViscosityModel::Artificial>{});
     }

@@ -15,8 +15,10 @@ constexpr int kParticleMoving = 2;
 // How momentum diffuses between particles. Artificial: Monaghan's Pi_ij between every pair
 // (alpha), the seed's scheme. Laminar: a physical kinematic viscosity nu between fluid
 // particles (Lo & Shao 2002, as DualSPHysics' laminar term), walls free-slip: a wave's real bed
-// layer is millimetres thick, far below any dp a flume can afford.
-enum class ViscosityModel { Artificial, Laminar };
+// layer is millimetres thick, far below any dp a flume can afford. Riemann: the pair pressure
+// from a linearised Riemann problem with a low-dissipation limiter (Zhang, Hu & Adams 2017),
+// which dissipates only where particles approach, plus the laminar nu; no artificial viscosity.
+enum class ViscosityModel { Artificial, Laminar, Riemann };
 
 // Dynamic: the seed's boundary (continuity integrated on the wall particles). Modified: mDBC
 // (mdbc.hpp), wall densities from ghost nodes in the water.
@@ -89,6 +91,25 @@ SPH_HD Vec<D> laminarViscosity(const PhysicsParams<D>& p, float r2, float F, con
   return (p.mass * p.nu4 * F * r2 / ((rhoI + rhoJ) * (r2 + p.eta2))) * vij;
 }
 
+// The low-dissipation Riemann solver's pressure between i and j (Zhang, Hu & Adams 2017). Along
+// e = r_ji/|r|, the left state is i and the right j, so U_L - U_R = -v_ij . r_ij / |r|; the
+// interface pressure P* = (P_i + P_j)/2 + rho_mean beta (U_L - U_R)/2 with beta = min(3 max(U_L - U_R,
+// 0), c0) dissipates only where particles approach. Momentum: -2 m P*/(rho_i rho_j) grad_i W.
+// The continuity keeps the plain term and the scene's delta-SPH, as SPHinXsys' free-surface
+// flows do: the solver's own density diffusion dP/(rho c0) lost 7 % of a standing wave's height
+// per period at dp 0.04 against 4.5 % this way (tests/bench/NOTES_WAVES.md).
+template <int D>
+SPH_HD void addRiemannPressure(const PhysicsParams<D>& p, const Vec<D>& rij, float r2, float F, float vr, float rhoI, float rhoJ,
+                               float pTermI, float pTermJ, Rates<D>& out) {
+  const float pI = pTermI * rhoI * rhoI, pJ = pTermJ * rhoJ * rhoJ;
+  const float r = sqrtf(r2);
+  const float approach = r > 0.f ? -vr / r : 0.f;  // U_L - U_R
+  const float limited = approach > 0.f ? 3.f * approach : 0.f;
+  const float beta = limited < p.c0 ? limited : p.c0;
+  const float pStar = 0.5f * (pI + pJ) + 0.25f * (rhoI + rhoJ) * beta * approach;
+  out.acc += (-2.f * p.mass * pStar / (rhoI * rhoJ) * F) * rij;
+}
+
 // Continuity + momentum contribution of neighbour j to fluid particle i.
 template <int D, ViscosityModel V>
 SPH_HD void addFluidPair(const PhysicsParams<D>& p, bool fluidJ, const Vec<D>& rij, float r2, float F, const Vec<D>& vij,
@@ -99,7 +120,11 @@ SPH_HD void addFluidPair(const PhysicsParams<D>& p, bool fluidJ, const Vec<D>& r
     const float pi = artificialViscosity(p, vr, r2, 0.5f * (rhoI + rhoJ));
     out.acc += (-p.mass * (pTermI + pTermJ + pi) * F) * rij;
   } else {
-    out.acc += (-p.mass * (pTermI + pTermJ) * F) * rij;
+    if (V == ViscosityModel::Riemann) {
+      addRiemannPressure(p, rij, r2, F, vr, rhoI, rhoJ, pTermI, pTermJ, out);
+    } else {
+      out.acc += (-p.mass * (pTermI + pTermJ) * F) * rij;
+    }
     if (fluidJ) out.acc += laminarViscosity(p, r2, F, vij, rhoI, rhoJ);
   }
   const float visc = vr / (r2 + p.eta2);
