@@ -373,6 +373,12 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
     if (bw.faceProbeSpacing < 0.0 || (bw.faceProbeSpacing > 0.0 && bw.faceProbeSpacing < sc.dp))
       b.fail("face_probe_spacing", "must be 0 (no face probes) or at least dp = " + fmt(sc.dp));
     if (bw.zTop < bw.zBottom + bw.plateHeight) b.fail("z_top", "leaves no room for one plate above z_bottom");
+    // Checked before the plates are laid out: a z range far beyond the domain would ask for
+    // millions of them.
+    if (bw.zBottom < sc.domainMin[1] - 1e-9 || bw.zTop > sc.domainMax[1] + 1e-9)
+      b.fail(bw.zTop > sc.domainMax[1] + 1e-9 ? "z_top" : "z_bottom",
+             "puts the plates at z " + fmt(bw.zBottom) + ".." + fmt(bw.zTop) + " but the domain is z " + fmt(sc.domainMin[1]) + ".." +
+                 fmt(sc.domainMax[1]) + "; enlarge 'domain' or lower the plates");
     if (bw.gap < 3.0 * sc.dp - 1e-9)
       b.fail("gap", "= " + fmt(bw.gap) + " m is narrower than 3 dp = " + fmt(3 * sc.dp) +
                         " m: the flow through it cannot be resolved. Use dp <= " + fmt(bw.gap / 3.0));
