@@ -181,6 +181,13 @@ TEST(GpuParity, DamBreakLaminarRenormalizedShifting300Steps) {
                  300, 0.0);
 }
 
+// The Riemann solver's pair pressure (physics.viscosity riemann) with mDBC walls: the third
+// viscosity model of the force kernels' dispatch.
+TEST(GpuParity, DamBreakRiemannModifiedBoundary300Steps) {
+  SKIP_WITHOUT_GPU();
+  stepSideBySide(loadScene("dam_break", {parseOverride("physics.viscosity=riemann"), parseOverride("physics.boundary=mdbc")}), 300, 0.0);
+}
+
 // mDBC walls (ghost-node densities, walls that gather nothing), with the tank shaken so the
 // ghost nodes move with their walls.
 TEST(GpuParity, DamBreakModifiedBoundaryShakenTank300Steps) {
