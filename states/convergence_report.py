@@ -167,15 +167,16 @@ def measure(a, runs):
 
 
 def quantities(rows):
-    """[(name, [(dp, value)])] of every quantity the rows carry: Kt, Kt1, run-up, and per row of
-    plates its peak net force and first-harmonic amplitude (kN/m)."""
-    out = [("Kt", [(r["dp"], r["kt"]) for r in rows]), ("Kt1", [(r["dp"], r["kt1"]) for r in rows]),
-           ("run-up (m)", [(r["dp"], r["runup"]) for r in rows if r["runup"] is not None])]
+    """[(name, panel, [(dp, value)])] of every quantity the rows carry: Kt, Kt1, run-up, and per
+    row of plates its peak net force and first-harmonic amplitude (kN/m). The panel is the plot's:
+    Kt beside Kt1, a row's force beside the other variant's same row."""
+    out = [("Kt", "Kt", [(r["dp"], r["kt"]) for r in rows]), ("Kt1", "Kt", [(r["dp"], r["kt1"]) for r in rows]),
+           ("run-up (m)", "run-up (m)", [(r["dp"], r["runup"]) for r in rows if r["runup"] is not None])]
     for row in sorted({k for r in rows for k in r["forces"]}):
         for key, label in (("max", "peak net force"), ("first_harmonic", "net force, 1st harmonic")):
             pts = [(r["dp"], r["forces"][row][key] / 1000.0) for r in rows if r["forces"].get(row, {}).get(key) is not None]
-            out.append(("%s %s (kN/m)" % (row, label), pts))
-    return [(name, pts) for name, pts in out if pts]
+            out.append(("%s %s (kN/m)" % (row, label), "%s %s (kN/m)" % (row.rsplit("_", 1)[-1], label), pts))
+    return [q for q in out if q[2]]
 
 
 def fmt(x, spec="%.3f"):
@@ -196,7 +197,7 @@ def report(a, table):
     lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
     results = {}
     for v, rows in sorted(table.items()):
-        for what, pts in quantities(rows):
+        for what, _, pts in quantities(rows):
             res = richardson(pts)
             if what == "Kt":
                 results[v] = res
@@ -221,10 +222,8 @@ def plot(table, path):
     import matplotlib.pyplot as plt
     panels = {}
     for v, rows in sorted(table.items()):
-        for what, pts in quantities(rows):
-            # One panel per quantity for both variants: Kt beside Kt1, a plate row's force by its row number.
-            key = "Kt" if what.startswith("Kt") else what[len(v) + 1:] if what.startswith(v + "_") else what
-            panels.setdefault(key, []).append((v, what, pts))
+        for what, panel, pts in quantities(rows):
+            panels.setdefault(panel, []).append((v, what, pts))
     cols = min(3, len(panels))
     rows = (len(panels) + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(4.4 * cols, 3.4 * rows), squeeze=False)

@@ -410,6 +410,9 @@ nlohmann::json secondHarmonic(const Args& a, const sph::SampleTable& t) {
           {"stokes_bound_amplitude", sph::stokesSecondHarmonic(g.wave)}};
 }
 
+// Whether a sample time lies in analyze's window (every time when --to is not after --from).
+bool inWindow(const Args& a, double t) { return a.to <= a.from || (t >= a.from && t <= a.to); }
+
 // The extremes, the mean and (with a wavemaker) the first harmonic's amplitude of a force
 // series over the window.
 nlohmann::json forceStatistics(const std::vector<double>& time, const std::vector<double>& force, const Args& a,
@@ -417,7 +420,7 @@ nlohmann::json forceStatistics(const std::vector<double>& time, const std::vecto
   double lo = INFINITY, hi = -INFINITY, sum = 0.0, first = INFINITY, last = -INFINITY;
   int n = 0;
   for (size_t i = 0; i < force.size(); ++i)
-    if (a.to <= a.from || (time[i] >= a.from && time[i] <= a.to)) {
+    if (inWindow(a, time[i])) {
       lo = std::min(lo, force[i]), hi = std::max(hi, force[i]), sum += force[i], ++n;
       first = std::min(first, time[i]), last = std::max(last, time[i]);
     }
@@ -457,7 +460,7 @@ int analyze(const Args& a) {
     const sph::WaveStatistics s = sph::waveStatistics(time, v, a.from, a.to);
     double lo = INFINITY, hi = -INFINITY;
     for (size_t i = 0; i < v.size(); ++i)
-      if ((a.to <= a.from || (time[i] >= a.from && time[i] <= a.to)) && std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
+      if (inWindow(a, time[i]) && std::isfinite(v[i])) lo = std::min(lo, v[i]), hi = std::max(hi, v[i]);
     auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
     out["columns"][t.columns[c]] = {{"mean", num(s.meanLevel)},       {"mean_height", num(s.meanHeight)},
                                     {"max_height", num(s.maxHeight)}, {"waves", s.waves},

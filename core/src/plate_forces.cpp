@@ -65,8 +65,8 @@ std::vector<RowForces> plateForces(const Scene& sc, const SampleTable& table) {
       std::vector<size_t> up, down;
       auto column = [&](bool upstream, double z) {
         const std::string name = faceProbeName(bw, r, upstream, z);
-        for (size_t c = 0; c < table.columns.size(); ++c)
-          if (table.columns[c] == name) return c;
+        if (const auto c = table.findColumn(name)) return *c;
+        // Not columnIndex's error: it would list the hundreds of columns a breakwater run has.
         throw std::invalid_argument("the samples have no column for the face probe " + name + " of scene " + sc.name +
                                     ": were they written by a run of this scene, with its face probes?");
       };

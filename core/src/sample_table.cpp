@@ -10,9 +10,14 @@
 
 namespace sph {
 
-size_t SampleTable::columnIndex(const std::string& name) const {
+std::optional<size_t> SampleTable::findColumn(const std::string& name) const {
   for (size_t c = 0; c < columns.size(); ++c)
     if (columns[c] == name) return c;
+  return std::nullopt;
+}
+
+size_t SampleTable::columnIndex(const std::string& name) const {
+  if (const auto c = findColumn(name)) return *c;
   std::string known;
   for (const auto& c : columns) known += (known.empty() ? "" : ", ") + c;
   throw std::invalid_argument("no column '" + name + "' in the samples (columns: " + known + ")");

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <iomanip>
 #include <set>
 #include <sstream>
 
@@ -398,9 +397,10 @@ void readBreakwaters(FieldReader& r, Scene& sc) {
       b.fail("plate_height", "= " + fmt(bw.plateHeight) + " m is less than 2h - dp = " + fmt(reach) +
                                  " m: the water above and below each plate would interact through it. Use a smaller physics.h_over_dp "
                                  "(now " + fmt(sc.physics.hOverDp) + ") or a smaller dp");
+    const auto spans = plateSpans(bw);
     for (size_t k = 0; k < bw.rows.size(); ++k) {
       int plate = 0;
-      for (const auto& [from, to] : plateSpans(bw)) {
+      for (const auto& [from, to] : spans) {
         Solid s;
         s.name = bw.name + "_row" + std::to_string(k + 1) + "_plate" + std::to_string(++plate);
         s.shape.kind = Shape::Kind::Plate;
