@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <algorithm>
 #include <nlohmann/json.hpp>
@@ -371,9 +372,8 @@ struct GaugeSet {
   sph::WaveParameters wave;
 };
 
-GaugeSet gaugeSet(const Args& a, const std::string& option, const std::string& list, const sph::SampleTable& t) {
-  if (a.sceneForAnalysis.empty()) throw std::invalid_argument(option + " needs --scene SCENE.json for the gauge positions and the wave");
-  const sph::Scene sc = sph::readScene(a.sceneForAnalysis, a.overrides);
+GaugeSet gaugeSet(const Args& a, const sph::Scene& sc, const std::string& option, const std::string& list,
+                  const sph::SampleTable& t) {
   const sph::PistonWave* wave = wavemaker(sc);
   if (!wave) throw std::invalid_argument("scene " + a.sceneForAnalysis + " has no wavemaker to take the wave period from");
   GaugeSet set{{}, {}, wave->wave};
@@ -388,8 +388,8 @@ GaugeSet gaugeSet(const Args& a, const std::string& option, const std::string& l
 }
 
 // Mansard-Funke separation at three named gauges of the scene, at its wavemaker's wave.
-nlohmann::json reflection(const Args& a, const sph::SampleTable& t) {
-  const GaugeSet g = gaugeSet(a, "--reflection", a.reflection, t);
+nlohmann::json reflection(const Args& a, const sph::Scene& sc, const sph::SampleTable& t) {
+  const GaugeSet g = gaugeSet(a, sc, "--reflection", a.reflection, t);
   const sph::ReflectionAnalysis r =
       sph::separateIncidentReflected(t.column(0), g.levels, g.x, sph::wavenumber(g.wave), g.wave.period, a.from, a.to);
   return {{"gauges", a.reflection}, {"incident_height", 2 * r.incidentAmplitude}, {"reflected_height", 2 * r.reflectedAmplitude},
@@ -398,8 +398,8 @@ nlohmann::json reflection(const Args& a, const sph::SampleTable& t) {
 
 // The second harmonic along named gauges split into its bound and free waves, beside Stokes'
 // second-order bound amplitude for the scene's wave.
-nlohmann::json secondHarmonic(const Args& a, const sph::SampleTable& t) {
-  const GaugeSet g = gaugeSet(a, "--harmonics", a.harmonics, t);
+nlohmann::json secondHarmonic(const Args& a, const sph::Scene& sc, const sph::SampleTable& t) {
+  const GaugeSet g = gaugeSet(a, sc, "--harmonics", a.harmonics, t);
   sph::WaveParameters doubled = g.wave;
   doubled.period = 0.5 * g.wave.period;
   const sph::SecondHarmonicAnalysis r = sph::separateBoundFree(t.column(0), g.levels, g.x, sph::wavenumber(g.wave),
@@ -434,9 +434,7 @@ nlohmann::json forceStatistics(const std::vector<double>& time, const std::vecto
 }
 
 // Horizontal forces on each breakwater row of the scene (N/m), from its face probes.
-nlohmann::json plateForces(const Args& a, const sph::SampleTable& t) {
-  if (a.sceneForAnalysis.empty()) throw std::invalid_argument("--plate-forces needs --scene SCENE.json for the plates and their face probes");
-  const sph::Scene sc = sph::readScene(a.sceneForAnalysis, a.overrides);
+nlohmann::json plateForces(const Args& a, const sph::Scene& sc, const sph::SampleTable& t) {
   const sph::PistonWave* wave = wavemaker(sc);
   const std::vector<double> time = t.column(0);
   nlohmann::json out;
@@ -445,6 +443,18 @@ nlohmann::json plateForces(const Args& a, const sph::SampleTable& t) {
                    {"downstream", forceStatistics(time, f.downstream, a, wave)},
                    {"net", forceStatistics(time, f.net, a, wave)}};
   return out;
+}
+
+// The scene that analyze's scene-based options read (once), or none when no option needs one.
+std::optional<sph::Scene> analysedScene(const Args& a) {
+  std::string option;
+  if (!a.reflection.empty()) option = "--reflection";
+  else if (!a.harmonics.empty()) option = "--harmonics";
+  else if (a.plateForces) option = "--plate-forces";
+  else return std::nullopt;
+  if (a.sceneForAnalysis.empty())
+    throw std::invalid_argument(option + " needs --scene SCENE.json for its gauges, wave and plates");
+  return sph::readScene(a.sceneForAnalysis, a.overrides);
 }
 
 // Wave statistics (zero up-crossing) of every column of a gauges.csv, for scripts.
@@ -472,9 +482,10 @@ int analyze(const Args& a) {
                                                {"last_height", d.lastHeight}};
     }
   }
-  if (!a.reflection.empty()) out["reflection"] = reflection(a, t);
-  if (!a.harmonics.empty()) out["second_harmonic"] = secondHarmonic(a, t);
-  if (a.plateForces) out["plate_forces"] = plateForces(a, t);
+  const std::optional<sph::Scene> sc = analysedScene(a);
+  if (!a.reflection.empty()) out["reflection"] = reflection(a, *sc, t);
+  if (!a.harmonics.empty()) out["second_harmonic"] = secondHarmonic(a, *sc, t);
+  if (a.plateForces) out["plate_forces"] = plateForces(a, *sc, t);
   std::cout << out.dump(2) << "\n";
   return kOk;
 }
