@@ -14,6 +14,7 @@
 #include "sphflume/backend.hpp"
 #include "sphflume/cell_list.hpp"
 #include "sphflume/feature_dispatch.hpp"
+#include "sphflume/neighbour_gather.hpp"
 
 namespace sph {
 
@@ -191,20 +192,23 @@ class CpuBackend final : public Backend<D> {
     const K kernel = K::make(p.h);
     const float support2 = 4.f * p.h * p.h;
     const long n = long(r.size());
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
-    for (long i = 0; i < n; ++i) {
-      if (type_[i] == kParticleFluid || !hasGhost(ghost_[size_t(i)])) continue;
-      const Vec<D> g = r[i] + ghost_[size_t(i)];
-      GhostSums sums;
-      forEachCandidate(cfg_.grid, cells_.cellStart.data(), g, [&](unsigned j) {
-        if (type_[j] != kParticleFluid) return;
-        const Vec<D> rgj = g - r[j];
-        const float r2 = dot(rgj, rgj);
-        if (r2 >= support2) return;
-        const float d = std::sqrt(r2);
-        addGhostPair(p, rgj, kernel.W(d), kernel.F(d), rho[j], sums);
-      });
-      rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
+#pragma omp parallel num_threads(threads_)
+    {
+      std::vector<unsigned> near;
+#pragma omp for schedule(dynamic, 256)
+      for (long i = 0; i < n; ++i) {
+        if (type_[i] == kParticleFluid || !hasGhost(ghost_[size_t(i)])) continue;
+        const Vec<D> g = r[i] + ghost_[size_t(i)];
+        const size_t count = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), g, support2,
+                                          [&](unsigned j) { return type_[j] == kParticleFluid; }, near, 0);
+        GhostSums sums;
+        for (size_t k = 0; k < count; ++k) {
+          const Vec<D> rgj = g - r[near[k]];
+          const float d = std::sqrt(dot(rgj, rgj));
+          addGhostPair(p, rgj, kernel.W(d), kernel.F(d), rho[near[k]], sums);
+        }
+        rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
+      }
     }
   }
 
@@ -247,25 +251,31 @@ class CpuBackend final : public Backend<D> {
     const float support2 = 4.f * p.h * p.h;
     const long n = long(r.size());
     gradRho_.resize(size_t(n));
-#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
-    for (long i = 0; i < n; ++i) {
-      if (type_[i] != kParticleFluid) continue;
-      const Vec<D> ri = r[i];
-      DensityGradientSums sums;
-      auto add = [&](unsigned j) {
-        if (long(j) == i || type_[j] != kParticleFluid) return;
-        const Vec<D> rij = ri - r[j];
-        const float r2 = dot(rij, rij);
-        if (r2 >= support2) return;
-        addDensityGradientPair(p, rij, kernel.F(std::sqrt(r2)), rho[i], rho[j], sums);
-      };
-      if (P == Pass::RecordNeighbours) {
-        forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, add);
-      } else {
-        const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
-        for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) add(list[k]);
+#pragma omp parallel num_threads(threads_)
+    {
+      std::vector<unsigned> near;
+#pragma omp for schedule(dynamic, 256)
+      for (long i = 0; i < n; ++i) {
+        if (type_[i] != kParticleFluid) continue;
+        const Vec<D> ri = r[i];
+        DensityGradientSums sums;
+        auto add = [&](unsigned j) {
+          if (long(j) == i || type_[j] != kParticleFluid) return;
+          const Vec<D> rij = ri - r[j];
+          const float r2 = dot(rij, rij);
+          if (r2 >= support2) return;
+          addDensityGradientPair(p, rij, kernel.F(std::sqrt(r2)), rho[i], rho[j], sums);
+        };
+        if (P == Pass::RecordNeighbours) {
+          const size_t count = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), ri, support2,
+                                            [&](unsigned j) { return (long(j) != i) & (type_[j] == kParticleFluid); }, near, 0);
+          for (size_t k = 0; k < count; ++k) add(near[k]);
+        } else {
+          const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
+          for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) add(list[k]);
+        }
+        gradRho_[size_t(i)] = renormalisedDensityGradient(p, sums);
       }
-      gradRho_[size_t(i)] = renormalisedDensityGradient(p, sums);
     }
   }
 
@@ -291,11 +301,10 @@ class CpuBackend final : public Backend<D> {
     {
       // The thread's list lives in a local vector while it grows: the list headers side by
       // side in threadLists_ share a cache line, which two threads' push_backs would fight over.
-      std::vector<unsigned> myList;
-      if (P == Pass::RecordNeighbours) {
-        myList.swap(threadLists_[size_t(omp_get_thread_num())]);
-        myList.clear();
-      }
+      std::vector<unsigned> myList;  // its size is room (appendWithin); myEnd is where the next particle's list starts
+      size_t myEnd = 0;
+      std::vector<unsigned> inSupport;  // the current particle's listed neighbours within 2h
+      if (P == Pass::RecordNeighbours) myList.swap(threadLists_[size_t(omp_get_thread_num())]);
 #pragma omp for schedule(static) reduction(min : densityFault)
       for (long i = 0; i < n; ++i) {
         pTerm_[i] = pressureTerm(rho[i], p.rho0, p.B);
@@ -306,47 +315,39 @@ class CpuBackend final : public Backend<D> {
       // results stay bit-identical while a busy core no longer stalls the other.
 #pragma omp for schedule(dynamic, 256)
       for (long i = 0; i < n; ++i) {
-        if (P == Pass::RecordNeighbours && listOutOfMemory.load(std::memory_order_relaxed)) continue;
+        if (listOutOfMemory.load(std::memory_order_relaxed)) continue;
         const Vec<D> ri = r[i], vi = v[i];
         const float rhoI = rho[i];
         Rates<D> out = zeroRates<D>();
-        unsigned count = 0;
         const bool fluidI = type_[i] == kParticleFluid;
         const bool gathers = fluidI || ghost_.empty() || !hasGhost(ghost_[size_t(i)]);  // mDBC walls with a ghost node gather nothing
-        auto pair = [&](unsigned j, const Vec<D>& rij, float r2) {
-          if (r2 >= support2) return;
-          const bool fluidJ = type_[j] == kParticleFluid;
-          ++count;
+        unsigned count = 0;  // the listed neighbours within 2h, in inSupport
+        try {
+          if (P == Pass::RecordNeighbours) {
+            listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
+            listStart_[size_t(i)] = unsigned(myEnd);
+            // Boundary particles do not interact with each other.
+            const auto keep = [&](unsigned j) { return (long(j) != i) & (fluidI | (type_[j] == kParticleFluid)); };
+            if (gathers) myEnd = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), ri, listRadius2, keep, myList, myEnd);
+            listCount_[size_t(i)] = unsigned(myEnd) - listStart_[size_t(i)];
+          }
+          const unsigned* list = (P == Pass::RecordNeighbours ? myList.data() : threadLists_[listOwner_[size_t(i)]].data()) +
+                                 listStart_[size_t(i)];
+          count = keepWithin(list, listCount_[size_t(i)], r.data(), ri, support2, inSupport);
+        } catch (const std::bad_alloc&) {
+          listOutOfMemory = true;
+          continue;
+        }
+        for (unsigned k = 0; k < count; ++k) {
+          const unsigned j = inSupport[k];
+          const Vec<D> rij = ri - r[j];
+          const float r2 = dot(rij, rij);
           const float F = kernel.F(std::sqrt(r2));
           // The gradients exist only for DensityDiffusion::Renormalized (the other branch is never taken).
           const Vec<D> gradI = M == DensityDiffusion::Renormalized ? gradRho_[size_t(i)] : zeroVec<D>();
           const Vec<D> gradJ = M == DensityDiffusion::Renormalized ? gradRho_[j] : zeroVec<D>();
-          addPair<D, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], gradI, gradJ, out);
-        };
-        if (P == Pass::RecordNeighbours) {
-          listOwner_[size_t(i)] = uint16_t(omp_get_thread_num());
-          listStart_[size_t(i)] = unsigned(myList.size());
-          if (gathers) forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, [&](unsigned j) {
-            const Vec<D> rij = ri - r[j];
-            const float r2 = dot(rij, rij);
-            if (r2 >= listRadius2 || long(j) == i) return;
-            if (!fluidI && type_[j] != kParticleFluid) return;  // boundary particles do not interact with each other
-            try {
-              myList.push_back(j);
-            } catch (const std::bad_alloc&) {
-              listOutOfMemory = true;
-              return;
-            }
-            pair(j, rij, r2);
-          });
-          listCount_[size_t(i)] = unsigned(myList.size()) - listStart_[size_t(i)];
-        } else {
-          const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
-          for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) {
-            const unsigned j = list[k];
-            const Vec<D> rij = ri - r[j];
-            pair(j, rij, dot(rij, rij));
-          }
+          addPair<D, M, V>(p, fluidI, type_[j] == kParticleFluid, rij, r2, F, vi - v[j], rhoI, rho[j], pTerm_[i], pTerm_[j], gradI,
+                           gradJ, out);
         }
         interactions_[i] = count;
         drho_[i] = out.drho;
