@@ -20,6 +20,7 @@ constexpr int kBlock = 256;
 #define SPHFLUME_EVAL_BLOCK 128
 #endif
 constexpr int kEvalBlock = SPHFLUME_EVAL_BLOCK;  // threads per block of the force evaluations
+static_assert(kEvalBlock % 32 == 0, "the force evaluations' warp votes need whole warps");
 #ifndef SPHFLUME_LIST_CAP
 #define SPHFLUME_LIST_CAP 32
 #endif
@@ -203,92 +204,98 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
   const unsigned tid = threadIdx.x;
   float maxAcc2 = 0.f, maxVisc = 0.f, maxSpeed2 = 0.f;
   unsigned count = 0;
-  if (i < a.n) {
-    const PhysicsParams<2>& p = a.phys;
-    const Vec<2> ri = toVec(a.pos[i]);
-    const float4 vi4 = a.vrp[i];
-    const Vec<2> vi{{vi4.x, vi4.y}};
-    const bool fluidI = isFluid(vi4.z);
-    const float rhoI = fabsf(vi4.z), pTermI = vi4.w;
-    const float2* __restrict__ pos = a.pos;
-    const float4* __restrict__ vrp = a.vrp;
-    Rates<2> out = zeroRates<2>();
-    int len = 0;
-    unsigned rowBase0 = 0, rowBase1 = 0, rowBase2 = 0;
-    // The pair body after the distance cut: addPair, as on the CPU.
-    const Vec<2> gradI = M == DensityDiffusion::Renormalized && fluidI ? toVec(a.densityGradient[i]) : zeroVec<2>();
-    auto pair = [&](unsigned j, const float2 pj, const float4 vj4) {
+  // Every lane of a warp walks the stencil in step with the others, so that the warp-wide
+  // votes below see all 32: the last block's lanes past n read particle n - 1 and gather nothing.
+  const bool active = i < a.n;
+  const int self = active ? i : a.n - 1;
+  const PhysicsParams<2>& p = a.phys;
+  const Vec<2> ri = toVec(a.pos[self]);
+  const float4 vi4 = a.vrp[self];
+  const Vec<2> vi{{vi4.x, vi4.y}};
+  const bool fluidI = isFluid(vi4.z);
+  const float rhoI = fabsf(vi4.z), pTermI = vi4.w;
+  const float2* __restrict__ pos = a.pos;
+  const float4* __restrict__ vrp = a.vrp;
+  Rates<2> out = zeroRates<2>();
+  int len = 0;
+  unsigned rowBase0 = 0, rowBase1 = 0, rowBase2 = 0;  // scalars, not an array: an indexed array would live in local memory
+  // The pair body after the distance cut: addPair, as on the CPU.
+  const Vec<2> gradI = M == DensityDiffusion::Renormalized && fluidI ? toVec(a.densityGradient[self]) : zeroVec<2>();
+  auto pair = [&](unsigned j, const float2 pj, const float4 vj4) {
+    const Vec<2> rij = ri - toVec(pj);
+    const float r2 = dot(rij, rij);
+    const bool fluidJ = isFluid(vj4.z);
+    if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
+    ++count;
+    const float F = a.kern.F(sqrtf(r2));
+    const Vec<2> gradJ = M == DensityDiffusion::Renormalized && fluidJ ? toVec(a.densityGradient[j]) : zeroVec<2>();
+    addPair<2, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - Vec<2>{{vj4.x, vj4.y}}, rhoI, fabsf(vj4.z), pTermI, vj4.w, gradI, gradJ, out);
+  };
+  auto decode = [&](unsigned e) {
+    const unsigned row = e >> 14, off = e & 0x3fffu;
+    return (row == 0 ? rowBase0 : row == 1 ? rowBase1 : rowBase2) + off;
+  };
+  // Processes the buffer in the order it was filled, so where the flushes fall never changes
+  // a sum. The warp flushes together (see below): a lane flushing alone idles the other 31.
+  auto flush = [&]() {
+    int k = 0;
+    for (; k + 2 <= len; k += 2) {  // two neighbours' loads in flight
+      const unsigned j0 = decode(list[k][tid]), j1 = decode(list[k + 1][tid]);
+      const float2 p0 = pos[j0], p1 = pos[j1];
+      const float4 v0 = vrp[j0], v1 = vrp[j1];
+      pair(j0, p0, v0);
+      pair(j1, p1, v1);
+    }
+    if (k < len) {
+      const unsigned j = decode(list[k][tid]);
+      pair(j, pos[j], vrp[j]);
+    }
+    len = 0;
+  };
+  // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range; a row
+  // outside the grid, or every row of a lane that gathers nothing, is empty.
+  const bool gathers = active && (fluidI || !a.ghost || !hasGhost(toVec(a.ghost[self])));
+  int cx, cz, xLo, xHi;
+  a.grid.coords(ri[0], ri[1], cx, cz);
+  a.grid.stencilX(cx, xLo, xHi);
+  for (int row = 0; row < 3; ++row) {
+    const int zz = cz - 1 + row;
+    const bool inGrid = gathers && zz >= 0 && zz < a.grid.nz;
+    const unsigned begin = inGrid ? a.cellStart[zz * a.grid.nx + xLo] : 0u;
+    const unsigned end = inGrid ? a.cellStart[zz * a.grid.nx + xHi + 1] : 0u;
+    if (row == 0) rowBase0 = begin;
+    if (row == 1) rowBase1 = begin;
+    if (row == 2) rowBase2 = begin;
+    const unsigned tag = static_cast<unsigned>(row) << 14;
+    auto test = [&](unsigned j, float2 pj) {
       const Vec<2> rij = ri - toVec(pj);
       const float r2 = dot(rij, rij);
-      const bool fluidJ = isFluid(vj4.z);
-      if (!fluidI && !fluidJ) return;  // boundary particles do not interact with each other
-      ++count;
-      const float F = a.kern.F(sqrtf(r2));
-      const Vec<2> gradJ = M == DensityDiffusion::Renormalized && fluidJ ? toVec(a.densityGradient[j]) : zeroVec<2>();
-      addPair<2, M, V>(p, fluidI, fluidJ, rij, r2, F, vi - Vec<2>{{vj4.x, vj4.y}}, rhoI, fabsf(vj4.z), pTermI, vj4.w, gradI, gradJ, out);
-    };
-    auto decode = [&](unsigned e) {
-      const unsigned row = e >> 14, off = e & 0x3fffu;
-      return (row == 0 ? rowBase0 : row == 1 ? rowBase1 : rowBase2) + off;
-    };
-    auto flush = [&]() {
-      int k = 0;
-      for (; k + 2 <= len; k += 2) {  // two neighbours' loads in flight
-        const unsigned j0 = decode(list[k][tid]), j1 = decode(list[k + 1][tid]);
-        const float2 p0 = pos[j0], p1 = pos[j1];
-        const float4 v0 = vrp[j0], v1 = vrp[j1];
-        pair(j0, p0, v0);
-        pair(j1, p1, v1);
+      if (r2 >= a.support2 || static_cast<int>(j) == i) return;
+      const unsigned off = j - begin;
+      if (off > 0x3fffu) {  // a row longer than 16384 particles (never in practice): no buffering
+        pair(j, pj, vrp[j]);
+        return;
       }
-      if (k < len) {
-        const unsigned j = decode(list[k][tid]);
-        pair(j, pos[j], vrp[j]);
-      }
-      len = 0;
+      list[len++][tid] = static_cast<unsigned short>(tag | off);
     };
-    int row = 0;
-    auto visitRow = [&](unsigned begin, unsigned end) {
-      if (row == 0) rowBase0 = begin;
-      if (row == 1) rowBase1 = begin;
-      if (row == 2) rowBase2 = begin;
-      const unsigned tag = static_cast<unsigned>(row) << 14;
-      auto test = [&](unsigned j, float2 pj) {
-        const Vec<2> rij = ri - toVec(pj);
-        const float r2 = dot(rij, rij);
-        if (r2 >= a.support2 || static_cast<int>(j) == i) return;
-        const unsigned off = j - begin;
-        if (off > 0x3fffu) {  // a row longer than 16384 particles (never in practice): no buffering
-          pair(j, pj, vrp[j]);
-          return;
-        }
-        list[len++][tid] = static_cast<unsigned short>(tag | off);
-      };
-      unsigned j = begin;
-      for (; j + 4 <= end; j += 4) {  // four candidates' loads in flight
-        if (len > kListCap - 4) flush();
+    // Four candidates a lane per round, the warp's rounds in step: in a developed flow the
+    // lanes' buffers fill at different rounds, and flushing lane by lane ran the pair body
+    // once per lane that filled instead of once per warp.
+    for (unsigned j = begin; __any_sync(0xffffffffu, j < end); j += 4) {
+      if (__any_sync(0xffffffffu, len > kListCap - 4)) flush();
+      if (j + 4 <= end) {  // four candidates' loads in flight
         const float2 p0 = pos[j], p1 = pos[j + 1], p2 = pos[j + 2], p3 = pos[j + 3];
         test(j, p0);
         test(j + 1, p1);
         test(j + 2, p2);
         test(j + 3, p3);
+      } else {
+        for (unsigned k = j; k < end; ++k) test(k, pos[k]);
       }
-      for (; j < end; ++j) {
-        if (len == kListCap) flush();
-        test(j, pos[j]);
-      }
-      ++row;
-    };
-    // The stencil rows, bottom to top (the CPU's forEachStencilRow order), each one range.
-    if (fluidI || !a.ghost || !hasGhost(toVec(a.ghost[i]))) {
-      int cx, cz, xLo, xHi;
-      a.grid.coords(ri[0], ri[1], cx, cz);
-      a.grid.stencilX(cx, xLo, xHi);
-      for (int zz = cz - 1; zz <= cz + 1; ++zz) {
-        if (zz < 0 || zz >= a.grid.nz) continue;
-        visitRow(a.cellStart[zz * a.grid.nx + xLo], a.cellStart[zz * a.grid.nx + xHi + 1]);
-      }
-      flush();
     }
+  }
+  flush();
+  if (active) {
     const Vec<2> acc = fluidI ? out.acc + p.gravity : zeroVec<2>();
     if (!Second) {
       a.acc[i] = toF2(acc);
