@@ -192,15 +192,22 @@ class CpuBackend final : public Backend<D> {
     const K kernel = K::make(p.h);
     const float support2 = 4.f * p.h * p.h;
     const long n = long(r.size());
+    std::atomic<bool> outOfMemory{false};  // the scratch list could not grow (rethrown after the region)
 #pragma omp parallel num_threads(threads_)
     {
       std::vector<unsigned> near;
 #pragma omp for schedule(dynamic, 256)
       for (long i = 0; i < n; ++i) {
-        if (type_[i] == kParticleFluid || !hasGhost(ghost_[size_t(i)])) continue;
+        if (type_[i] == kParticleFluid || !hasGhost(ghost_[size_t(i)]) || outOfMemory.load(std::memory_order_relaxed)) continue;
         const Vec<D> g = r[i] + ghost_[size_t(i)];
-        const size_t count = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), g, support2,
-                                          [&](unsigned j) { return type_[j] == kParticleFluid; }, near, 0);
+        size_t count = 0;
+        try {
+          count = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), g, support2,
+                               [&](unsigned j) { return type_[j] == kParticleFluid; }, near, 0);
+        } catch (const std::bad_alloc&) {
+          outOfMemory = true;
+          continue;
+        }
         GhostSums sums;
         for (size_t k = 0; k < count; ++k) {
           const Vec<D> rgj = g - r[near[k]];
@@ -210,6 +217,7 @@ class CpuBackend final : public Backend<D> {
         rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]);
       }
     }
+    if (outOfMemory) throw std::bad_alloc();
   }
 
   // Particle shifting (physics.hpp, particleShift) of the corrected state, over the neighbours
@@ -251,31 +259,25 @@ class CpuBackend final : public Backend<D> {
     const float support2 = 4.f * p.h * p.h;
     const long n = long(r.size());
     gradRho_.resize(size_t(n));
-#pragma omp parallel num_threads(threads_)
-    {
-      std::vector<unsigned> near;
-#pragma omp for schedule(dynamic, 256)
-      for (long i = 0; i < n; ++i) {
-        if (type_[i] != kParticleFluid) continue;
-        const Vec<D> ri = r[i];
-        DensityGradientSums sums;
-        auto add = [&](unsigned j) {
-          if (long(j) == i || type_[j] != kParticleFluid) return;
-          const Vec<D> rij = ri - r[j];
-          const float r2 = dot(rij, rij);
-          if (r2 >= support2) return;
-          addDensityGradientPair(p, rij, kernel.F(std::sqrt(r2)), rho[i], rho[j], sums);
-        };
-        if (P == Pass::RecordNeighbours) {
-          const size_t count = appendWithin(cfg_.grid, cells_.cellStart.data(), r.data(), ri, support2,
-                                            [&](unsigned j) { return (long(j) != i) & (type_[j] == kParticleFluid); }, near, 0);
-          for (size_t k = 0; k < count; ++k) add(near[k]);
-        } else {
-          const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
-          for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) add(list[k]);
-        }
-        gradRho_[size_t(i)] = renormalisedDensityGradient(p, sums);
+#pragma omp parallel for schedule(dynamic, 256) num_threads(threads_)
+    for (long i = 0; i < n; ++i) {
+      if (type_[i] != kParticleFluid) continue;
+      const Vec<D> ri = r[i];
+      DensityGradientSums sums;
+      auto add = [&](unsigned j) {
+        if (long(j) == i || type_[j] != kParticleFluid) return;
+        const Vec<D> rij = ri - r[j];
+        const float r2 = dot(rij, rij);
+        if (r2 >= support2) return;
+        addDensityGradientPair(p, rij, kernel.F(std::sqrt(r2)), rho[i], rho[j], sums);
+      };
+      if (P == Pass::RecordNeighbours) {
+        forEachCandidate(cfg_.grid, cells_.cellStart.data(), ri, add);
+      } else {
+        const unsigned* list = threadLists_[listOwner_[size_t(i)]].data() + listStart_[size_t(i)];
+        for (unsigned k = 0; k < listCount_[size_t(i)]; ++k) add(list[k]);
       }
+      gradRho_[size_t(i)] = renormalisedDensityGradient(p, sums);
     }
   }
 
