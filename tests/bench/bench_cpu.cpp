@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -48,7 +49,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> runDirs;
   for (int a = 2; a < argc; ++a) {
     if (std::string(argv[a]) == "--from" && a + 1 < argc) runDirs.push_back(argv[++a]);
-    else steps = std::stol(argv[a]);
+    else {
+      char* end = nullptr;
+      steps = std::strtol(argv[a], &end, 10);
+      if (*end != '\0' || steps < 1) {
+        std::fprintf(stderr, "bench_cpu: '%s' is not a step count (a whole number >= 1) nor --from RUN_DIR\n", argv[a]);
+        return 2;
+      }
+    }
   }
   std::printf("| scene | particles | threads | steps | wall s | particle-steps/s | interactions/s |\n|---|---|---|---|---|---|---|\n");
   for (const std::string& runDir : runDirs) {

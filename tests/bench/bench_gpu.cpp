@@ -93,7 +93,15 @@ int main(int argc, char** argv) {
   std::vector<std::string> runDirs;
   for (int a = 2; a < argc; ++a) {
     if (std::string(argv[a]) == "--from" && a + 1 < argc) runDirs.push_back(argv[++a]);
-    else millions.push_back(std::atof(argv[a]));
+    else {
+      char* end = nullptr;
+      const double m = std::strtod(argv[a], &end);
+      if (*end != '\0' || !(m > 0)) {
+        std::fprintf(stderr, "bench_gpu: '%s' is not a particle count in millions (> 0) nor --from RUN_DIR\n", argv[a]);
+        return 2;
+      }
+      millions.push_back(m);
+    }
   }
   if (millions.empty() && runDirs.empty()) millions = {0.25, 1, 4, 16};
   const SceneInfo scenes[] = {{"still_tank", 0.5, 0.0}, {"dam_break", 0.125, 0.0}, {"dam_break", 0.125, 0.15}};
