@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs on the GPU machine, from the repository root, over gpu-carry/ as
 # tests/bench/build_gpu_carry.sh leaves it:  TOTAL=480 bash tests/bench/device_call.sh
-# (BUILDS and RUN_MIN_LEFT shorten step 2 for a small device budget).
+# (TESTS_TIMEOUT, MEMCHECK_TIMEOUT, BUILDS and RUN_MIN_LEFT shorten the call for a small device budget).
 # One device call, in order of value (TOTAL = seconds it may use):
 #  1. GPU tests and memcheck of the new build, the old build's tests if they fail;
 #  2. flume_long dp 0.1 with --profile: old/new x cap 32/64 (an A/B of speed, and H/dp 15 for the wave);
@@ -11,7 +11,7 @@ T0=$(date +%s); TOTAL=${TOTAL:-480}
 left() { echo $(( TOTAL - ($(date +%s) - T0) )); }
 G=$PWD/gpu-carry; export LD_LIBRARY_PATH=$G; mkdir -p /work && ln -sfn "$PWD" /work/main
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv > $OUT/card.txt 2>&1; cat $OUT/card.txt
-timeout 170 $G/sphflume_gpu_tests > $OUT/gpu_tests.log 2>&1; rc=$?; echo "new gpu tests rc $rc" | tee -a $OUT/rc.txt
+timeout ${TESTS_TIMEOUT:-170} $G/sphflume_gpu_tests > $OUT/gpu_tests.log 2>&1; rc=$?; echo "new gpu tests rc $rc" | tee -a $OUT/rc.txt
 tail -25 $OUT/gpu_tests.log
 builds=${BUILDS:-old32 new32 old64 new64}
 if [ $rc -ne 0 ]; then
@@ -19,7 +19,7 @@ if [ $rc -ne 0 ]; then
   timeout 150 $G/sphflume_gpu_tests_old > $OUT/gpu_tests_old.log 2>&1; echo "old gpu tests rc $?" | tee -a $OUT/rc.txt
   tail -25 $OUT/gpu_tests_old.log
 fi
-timeout 100 compute-sanitizer --tool memcheck --error-exitcode 9 $G/sphflume_gpu_sanitize /work/main/states/scenes 10 > $OUT/memcheck.log 2>&1; echo "memcheck rc $?" | tee -a $OUT/rc.txt
+timeout ${MEMCHECK_TIMEOUT:-100} compute-sanitizer --tool memcheck --error-exitcode 9 $G/sphflume_gpu_sanitize /work/main/states/scenes 10 > $OUT/memcheck.log 2>&1; echo "memcheck rc $?" | tee -a $OUT/rc.txt
 tail -4 $OUT/memcheck.log
 for b in $builds; do
   L=$(left); [ $L -lt ${RUN_MIN_LEFT:-250} ] && break
