@@ -7,14 +7,20 @@
 //   standing_wave  the fraction of its height a standing wave loses per period
 //              (states/scenes/standing_wave.json over 10 periods, sph::heightDecay): the flume
 //              wave's loss per wavelength in a case that runs in minutes (issue 10)
+//   flume_long the fraction of the first harmonic's height 2 a1 lost per wavelength along
+//              flume_long.json (gauges L1-L4, one to four wavelengths from the piston), each
+//              gauge over the same two periods of the train (issue 10's measure on the flume)
 // A resolution sweep per case, then the speed-for-accuracy options varied one at a time from
 // the scene's settings. A run that goes unstable is a row with error NaN; a scene the reader
 // rejects (a piston thinner than 2h at a large h/dp) a row with no particles; an option equal
 // to the scene's own setting is not run again, its baseline row stands for it.
 //   speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto]
-//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--cases LIST]
+//                  [--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--long-dp LIST]
+//                  [--cases LIST] [--shard K/N]
 // Defaults: cpu, one thread. LIST is comma-separated, coarse to fine; --skip-finest drops the
-// last dp of each list; --cases runs only the cases named (e.g. standing_wave).
+// last dp of each list; --cases runs only the cases named (e.g. standing_wave); --shard K/N
+// runs the K-th of N parts of similar cost (K = 0 .. N-1), so N one-thread processes share the
+// cores, each writing its own CSV.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -47,6 +53,7 @@ struct Case {
   const char* scene;
   const char* metric;
   Measure measure;
+  const char* settings = "";  // overrides every run of the case gets before its option, ';'-joined
 };
 
 // VALIDATION §2; the column is a = 0.25 m wide and 2a high, as in states/scenes/dam_break.json.
@@ -60,6 +67,42 @@ double flumeHeightError(Simulation& sim) {
   const SampleTable& t = sim.samples();
   const WaveStatistics s = waveStatistics(t.column(0), t.column("L1"), 18.0, 28.0);
   return s.waves >= 2 ? std::fabs(s.meanHeight - target) / target : kNaN;
+}
+
+// The waves' group velocity (linear theory), m/s: the windows along the flume move with it.
+double groupVelocity(const WaveParameters& w) {
+  const double k = wavenumber(w), kd = k * w.depth;
+  return 0.5 * (1.0 + 2.0 * kd / std::sinh(2.0 * kd)) * (2.0 * M_PI / w.period) / k;
+}
+
+// issue 10's goal in the flume: the first harmonic 2 a1 at L1-L4 (one wavelength apart), each
+// over two periods of the same part of the train (the window at L1 after the ramp, the travel
+// to L1 and one period; each further gauge's window later by its travel at the group
+// velocity), as tests/bench/flume_gpu_report.py; the loss per wavelength from the least-squares
+// slope of ln 2 a1 against x. 2 a1 rather than the zero up-crossing height, which beats with
+// the bound and free second harmonics along the flume.
+double flumeDecayPerWavelength(Simulation& sim) {
+  const Scene& sc = sim.scene();
+  const PistonWave& pw = *sc.solids[1].motion->wave;  // the piston of flume_long.json
+  const double piston = sc.solids[1].shape.max[0], cg = groupVelocity(pw.wave), length = wavelength(pw.wave);
+  std::vector<double> xs;
+  for (const char* name : {"L1", "L2", "L3", "L4"})
+    for (const Gauge& g : sc.gauges)
+      if (g.name == name) xs.push_back(g.x);
+  const double startL1 = pw.rampTime + (xs[0] - piston) / cg + pw.wave.period;
+  const double end = startL1 + (xs.back() - xs[0]) / cg + 2.0 * pw.wave.period;
+  sim.advanceTo(end + 0.05);
+  const SampleTable& t = sim.samples();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t k = 0; k < xs.size(); ++k) {
+    const double t0 = startL1 + (xs[k] - xs[0]) / cg;
+    const double a1 = harmonicAmplitude(t.column(0), t.column("L" + std::to_string(k + 1)), pw.wave.period, 1, t0, t0 + 2.0 * pw.wave.period);
+    if (!(a1 > 0)) return kNaN;
+    const double x = xs[k] / length, y = std::log(2.0 * a1);
+    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  }
+  const double n = double(xs.size()), slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  return 1.0 - std::exp(slope);
 }
 
 struct Row {
@@ -96,7 +139,7 @@ bool sameOptions(const PhysicsSettings& a, const PhysicsSettings& b) {
 // An option is one override or several joined by ';' (a scheme is several settings at once).
 Scene sceneAt(const std::string& dir, const Case& c, double dp, const std::string& option) {
   std::vector<Override> overrides{parseOverride("dp=" + std::to_string(dp))};
-  std::stringstream parts(option);
+  std::stringstream parts(std::string(c.settings) + ";" + option);
   for (std::string part; std::getline(parts, part, ';');)
     if (!part.empty()) overrides.push_back(parseOverride(part));
   return readScene(dir + "/" + c.scene + ".json", overrides);
@@ -161,8 +204,8 @@ std::vector<double> takeFinest(std::vector<double>& dps) {
 
 // Coarse runs first and the finest last, so an interrupted sweep still has every case.
 // --quick: the two coarsest dam-break dp and the coarsest flume dp, options on the dam break only.
-std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std::vector<double> damDp, std::vector<double> flumeDp,
-                      std::vector<double> waveDp, bool quick, bool skipFinest) {
+std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, const Case& longFlume, std::vector<double> damDp,
+                      std::vector<double> flumeDp, std::vector<double> waveDp, std::vector<double> longDp, bool quick, bool skipFinest) {
   const char* options[] = {"physics.kernel=cubic",   "physics.h_over_dp=1.2",      "physics.h_over_dp=1.5",
                            "physics.h_over_dp=2.0",  "physics.delta_sph.enabled=false", "physics.c0_coefficient=10",
                            "physics.c0_coefficient=20", "physics.c0_coefficient=40", "physics.cfl=0.1",
@@ -172,6 +215,12 @@ std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std:
                                "physics.delta_sph.correction=renormalized", "physics.shifting.enabled=true",
                                "physics.cfl=0.1", "physics.boundary=mdbc",
                                "physics.viscosity=laminar;physics.nu=1e-6;physics.h_over_dp=2;physics.boundary=mdbc"};
+  // The same remedies on the flume, each undone one at a time from its scheme (mDBC, laminar
+  // nu 1e-6, h = 2 dp), and the seed's scheme (DBC, alpha 0.01, h = 1.5 dp) as a whole.
+  const char* longOptions[] = {"physics.boundary=dbc;physics.viscosity=artificial;physics.alpha=0.01;physics.h_over_dp=1.5",
+                               "physics.h_over_dp=1.5", "physics.boundary=dbc",
+                               "physics.viscosity=artificial;physics.alpha=0.01", "physics.viscosity=riemann",
+                               "physics.shifting.enabled=true"};
   if (quick) {
     damDp.resize(std::min<size_t>(damDp.size(), 2));
     flumeDp.resize(std::min<size_t>(flumeDp.size(), 1));
@@ -185,6 +234,11 @@ std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std:
   for (double dp : waveDp) jobs.push_back({&wave, dp, ""});
   if (!quick)
     for (const char* o : waveOptions) jobs.push_back({&wave, waveDp.back(), o});
+  std::vector<double> longFinest = takeFinest(longDp);
+  if (!quick) {
+    for (double dp : longDp) jobs.push_back({&longFlume, dp, ""});
+    for (const char* o : longOptions) jobs.push_back({&longFlume, longDp.front(), o});
+  }
   // Options on the dam break at the finest dp before the finest (0.005; 0.01 with --quick),
   // on the flume at its coarsest (0.25): the cheapest flume that still resolves H (H/dp = 6) and whose
   // 1 m piston is 2h thick at h = 2 dp.
@@ -193,7 +247,29 @@ std::vector<Job> plan(const Case& dam, const Case& flume, const Case& wave, std:
     for (const char* o : options) jobs.push_back({&flume, flumeDp.front(), o});
   for (double dp : damFinest) jobs.push_back({&dam, dp, ""});
   for (double dp : flumeFinest) jobs.push_back({&flume, dp, ""});
+  if (!quick && !skipFinest)
+    for (double dp : longFinest) jobs.push_back({&longFlume, dp, ""});
   return jobs;
+}
+
+// Shard k of n: the jobs dealt, dearest first, each to the shard with the least cost so far
+// (a run costs about dp^-3 in 2-D: particles dp^-2, steps dp^-1); the shard keeps plan order.
+std::vector<Job> shard(const std::vector<Job>& jobs, int k, int n) {
+  std::vector<size_t> byCost(jobs.size());
+  for (size_t j = 0; j < jobs.size(); ++j) byCost[j] = j;
+  auto cost = [&](size_t j) { return std::pow(jobs[j].dp, -3.0); };
+  std::stable_sort(byCost.begin(), byCost.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+  std::vector<double> load(size_t(n), 0.0);
+  std::vector<bool> mine(jobs.size(), false);
+  for (size_t j : byCost) {
+    const size_t s = size_t(std::min_element(load.begin(), load.end()) - load.begin());
+    load[s] += cost(j);
+    mine[j] = int(s) == k;
+  }
+  std::vector<Job> out;
+  for (size_t j = 0; j < jobs.size(); ++j)
+    if (mine[j]) out.push_back(jobs[j]);
+  return out;
 }
 
 }  // namespace
@@ -202,14 +278,16 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: speed_vs_error SCENES_DIR OUT.csv [--quick] [--skip-finest] [--backend cpu|cuda|auto] "
-                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--cases dam_break,flume,standing_wave]\n");
+                 "[--threads N] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST] [--long-dp LIST] [--cases dam_break,flume,standing_wave,flume_long] "
+                 "[--shard K/N]\n");
     return 2;
   }
   const std::string dir = argv[1], outPath = argv[2];
   bool quick = false, skipFinest = false;
   std::vector<std::string> onlyCases;  // run only these cases (all when empty)
   BackendChoice choice{"cpu", 1};  // one thread: wall times comparable on a shared machine
-  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.25, 0.2, 0.15}, waveDp{0.04, 0.02};
+  std::vector<double> damDp{0.02, 0.01, 0.005, 0.0025}, flumeDp{0.25, 0.2, 0.15}, waveDp{0.04, 0.02}, longDp{0.3, 0.2};
+  int shardIndex = 0, shards = 1;
   for (int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     const bool hasValue = i + 1 < argc;
@@ -220,7 +298,11 @@ int main(int argc, char** argv) {
     else if (a == "--dam-dp" && hasValue) damDp = parseList(argv[++i]);
     else if (a == "--flume-dp" && hasValue) flumeDp = parseList(argv[++i]);
     else if (a == "--wave-dp" && hasValue) waveDp = parseList(argv[++i]);
+    else if (a == "--long-dp" && hasValue) longDp = parseList(argv[++i]);
     else if (a == "--cases" && hasValue) onlyCases = parseNames(argv[++i]);
+    else if (a == "--shard" && hasValue && std::sscanf(argv[i + 1], "%d/%d", &shardIndex, &shards) == 2 && shards >= 1 &&
+             shardIndex >= 0 && shardIndex < shards)
+      ++i;
     else {
       std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
       return 2;
@@ -229,14 +311,18 @@ int main(int argc, char** argv) {
   const Case dam{"dam_break", "dam_break", "mean |Z-Z_MM|/Z_MM", damBreakFrontError};
   const Case flume{"flume", "flume_short", "|H_L1-H|/H", flumeHeightError};
   const Case wave{"standing_wave", "standing_wave", "height lost per period", standingWaveLoss};
+  // A piston 1.3 m thick (its face stays at x = 2 m): at dp 0.3 and h = 2 dp the scene's 0.25 m is thinner than 2h.
+  const Case longFlume{"flume_long", "flume_long", "2 a1 lost per wavelength (L1-L4)", flumeDecayPerWavelength, "solids.1.box.min=[0.7,0]"};
   for (const std::string& name : onlyCases)
-    if (name != dam.name && name != flume.name && name != wave.name) {
-      std::fprintf(stderr, "speed_vs_error: --cases: no case '%s' (the cases: %s, %s, %s)\n", name.c_str(), dam.name, flume.name, wave.name);
+    if (name != dam.name && name != flume.name && name != wave.name && name != longFlume.name) {
+      std::fprintf(stderr, "speed_vs_error: --cases: no case '%s' (the cases: %s, %s, %s, %s)\n", name.c_str(), dam.name, flume.name,
+                   wave.name, longFlume.name);
       return 2;
     }
-  std::vector<Job> jobs = plan(dam, flume, wave, damDp, flumeDp, waveDp, quick, skipFinest);
+  std::vector<Job> jobs = plan(dam, flume, wave, longFlume, damDp, flumeDp, waveDp, longDp, quick, skipFinest);
   auto unwanted = [&](const Job& j) { return !onlyCases.empty() && std::find(onlyCases.begin(), onlyCases.end(), j.c->name) == onlyCases.end(); };
   jobs.erase(std::remove_if(jobs.begin(), jobs.end(), unwanted), jobs.end());
+  jobs = shard(jobs, shardIndex, shards);
 
   std::ofstream out(outPath);
   if (!out) {

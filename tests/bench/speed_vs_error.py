@@ -4,7 +4,7 @@
   speed_vs_error.py [--csv CSV] [--out DIR]
   speed_vs_error.py --run BUILD/tests/bench/speed_vs_error [--backend cpu|cuda|auto] [--threads N]
                     [--quick] [--skip-finest] [--dam-dp LIST] [--flume-dp LIST] [--wave-dp LIST]
-                    [--cases LIST] [--out DIR]
+                    [--long-dp LIST] [--cases LIST] [--out DIR]
 
 With --run it first runs the sweep into DIR/speed_vs_error.csv (on a GPU backend the dp lists
 default to the finer ones of issue 6); then it writes DIR/speed_vs_error.png and
@@ -30,9 +30,11 @@ CASES = {
     "dam_break": "dam break front vs Martin & Moyce (mean |ΔZ|/Z, T + 0.175)",
     "flume": "flume wave height at L1 vs the target H = 1.5 m (|H − H_target|/H_target)",
     "standing_wave": "standing wave: fraction of its height lost per period (issue 10)",
+    "flume_long": "flume_long: fraction of the first harmonic's height 2 a1 lost per wavelength, L1-L4 (issue 10)",
 }
 # Issue 6's GPU range; the CPU defaults are in speed_vs_error.cpp.
-GPU_DP = {"dam_break": "0.01,0.005,0.0025,0.00125", "flume": "0.2,0.15,0.1,0.05,0.025", "standing_wave": "0.04,0.02,0.01,0.005"}
+GPU_DP = {"dam_break": "0.01,0.005,0.0025,0.00125", "flume": "0.2,0.15,0.1,0.05,0.025", "standing_wave": "0.04,0.02,0.01,0.005",
+          "flume_long": "0.2,0.1,0.05"}
 # An option run whose error differs from its baseline by less than this (relative to the
 # baseline's error, or absolutely) is not told apart from it: one run per point, no repeats,
 # and the dam-break front moves in steps of a particle (dp / a = 0.02 at dp 0.005).
@@ -54,6 +56,7 @@ def parse_args():
     p.add_argument("--dam-dp")
     p.add_argument("--flume-dp")
     p.add_argument("--wave-dp")
+    p.add_argument("--long-dp")
     p.add_argument("--cases", help="comma-separated cases to run (default all): " + ", ".join(CASES))
     return p.parse_args()
 
@@ -63,7 +66,7 @@ def run_sweep(args, csv_path):
     cmd += ["--quick"] * args.quick + ["--skip-finest"] * args.skip_finest
     cmd += ["--cases", args.cases] if args.cases else []
     gpu = args.backend != "cpu"
-    for case, flag in (("dam_break", "--dam-dp"), ("flume", "--flume-dp"), ("standing_wave", "--wave-dp")):
+    for case, flag in (("dam_break", "--dam-dp"), ("flume", "--flume-dp"), ("standing_wave", "--wave-dp"), ("flume_long", "--long-dp")):
         dps = getattr(args, flag[2:].replace("-", "_")) or (GPU_DP[case] if gpu else None)
         if dps:
             cmd += [flag, dps]
