@@ -300,9 +300,12 @@ int main(int argc, char** argv) {
     else if (a == "--wave-dp" && hasValue) waveDp = parseList(argv[++i]);
     else if (a == "--long-dp" && hasValue) longDp = parseList(argv[++i]);
     else if (a == "--cases" && hasValue) onlyCases = parseNames(argv[++i]);
-    else if (a == "--shard" && hasValue && std::sscanf(argv[i + 1], "%d/%d", &shardIndex, &shards) == 2 && shards >= 1 &&
-             shardIndex >= 0 && shardIndex < shards)
-      ++i;
+    else if (a == "--shard" && hasValue) {
+      if (std::sscanf(argv[++i], "%d/%d", &shardIndex, &shards) != 2 || shards < 1 || shardIndex < 0 || shardIndex >= shards) {
+        std::fprintf(stderr, "speed_vs_error: --shard '%s': want K/N with N >= 1 and 0 <= K < N (e.g. 0/2 and 1/2)\n", argv[i]);
+        return 2;
+      }
+    }
     else {
       std::fprintf(stderr, "speed_vs_error: unknown or incomplete option '%s'\n", a.c_str());
       return 2;
