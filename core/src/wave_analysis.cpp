@@ -81,6 +81,24 @@ WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<do
   return s;
 }
 
+LogLinearFit logLinearFit(const std::vector<double>& x, const std::vector<double>& y) {
+  double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0;
+  const double n = double(x.size());
+  for (size_t k = 0; k < x.size(); ++k) {
+    const double ly = std::log(y[k]);
+    sx += x[k], sy += ly, sxx += x[k] * x[k], sxy += x[k] * ly;
+  }
+  LogLinearFit f;
+  f.slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  double residual2 = 0.0;
+  for (size_t k = 0; k < x.size(); ++k) {
+    const double r = std::log(y[k]) - ((sy - f.slope * sx) / n + f.slope * x[k]);
+    residual2 += r * r;
+  }
+  f.slopeError = std::sqrt(residual2 / std::max(1.0, n - 2.0) / (sxx - sx * sx / n));
+  return f;
+}
+
 HeightDecay heightDecay(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
   HeightDecay d;
   double mean = 0.0;
@@ -88,24 +106,17 @@ HeightDecay heightDecay(const std::vector<double>& t, const std::vector<double>&
   const std::vector<IndividualWave> waves = zeroUpCrossingWaves(t, level, t0, t1, mean, samples);
   d.waves = int(waves.size());
   if (waves.size() < 3) throw std::invalid_argument("height decay: fewer than three whole waves in the window");
-  // Least squares of ln H = a - rate * t over the waves' mid-times.
-  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
-  const double n = double(waves.size());
+  // ln H = a - rate * t over the waves' mid-times.
+  std::vector<double> midTimes, heights;
   for (const IndividualWave& w : waves) {
     if (!(w.height > 0.0)) throw std::invalid_argument("height decay: a wave of zero height in the window");
-    const double tm = 0.5 * (w.start + w.end), y = std::log(w.height);
-    st += tm, sy += y, stt += tm * tm, sty += tm * y;
+    midTimes.push_back(0.5 * (w.start + w.end));
+    heights.push_back(w.height);
   }
-  const double slope = (n * sty - st * sy) / (n * stt - st * st);
-  double residual2 = 0.0;
-  for (const IndividualWave& w : waves) {
-    const double tm = 0.5 * (w.start + w.end);
-    const double r = std::log(w.height) - ((sy - slope * st) / n + slope * tm);
-    residual2 += r * r;
-  }
-  d.rate = -slope;
-  d.rateError = std::sqrt(residual2 / std::max(1.0, n - 2.0) / (stt - st * st / n));
-  d.period = (waves.back().end - waves.front().start) / n;
+  const LogLinearFit fit = logLinearFit(midTimes, heights);
+  d.rate = -fit.slope;
+  d.rateError = fit.slopeError;
+  d.period = (waves.back().end - waves.front().start) / double(waves.size());
   d.lossPerPeriod = 1.0 - std::exp(-d.rate * d.period);
   d.firstHeight = waves.front().height;
   d.lastHeight = waves.back().height;

@@ -85,24 +85,28 @@ double flumeDecayPerWavelength(Simulation& sim) {
   const Scene& sc = sim.scene();
   const PistonWave& pw = *sc.solids[1].motion->wave;  // the piston of flume_long.json
   const double piston = sc.solids[1].shape.max[0], cg = groupVelocity(pw.wave), length = wavelength(pw.wave);
+  const std::vector<std::string> names{"L1", "L2", "L3", "L4"};
   std::vector<double> xs;
-  for (const char* name : {"L1", "L2", "L3", "L4"})
-    for (const Gauge& g : sc.gauges)
-      if (g.name == name) xs.push_back(g.x);
-  const double startL1 = pw.rampTime + (xs[0] - piston) / cg + pw.wave.period;
-  const double end = startL1 + (xs.back() - xs[0]) / cg + 2.0 * pw.wave.period;
-  sim.advanceTo(end + 0.05);
-  const SampleTable& t = sim.samples();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t k = 0; k < xs.size(); ++k) {
-    const double t0 = startL1 + (xs[k] - xs[0]) / cg;
-    const double a1 = harmonicAmplitude(t.column(0), t.column("L" + std::to_string(k + 1)), pw.wave.period, 1, t0, t0 + 2.0 * pw.wave.period);
-    if (!(a1 > 0)) return kNaN;
-    const double x = xs[k] / length, y = std::log(2.0 * a1);
-    sx += x, sy += y, sxx += x * x, sxy += x * y;
+  for (const std::string& name : names) {
+    const auto g = std::find_if(sc.gauges.begin(), sc.gauges.end(), [&](const Gauge& g) { return g.name == name; });
+    if (g == sc.gauges.end()) {
+      std::fprintf(stderr, "    flume_long: the scene has no gauge %s\n", name.c_str());
+      return kNaN;
+    }
+    xs.push_back(g->x);
   }
-  const double n = double(xs.size()), slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
-  return 1.0 - std::exp(slope);
+  const double startL1 = pw.rampTime + (xs[0] - piston) / cg + pw.wave.period;
+  sim.advanceTo(startL1 + (xs.back() - xs[0]) / cg + 2.0 * pw.wave.period + 0.05);
+  const SampleTable& t = sim.samples();
+  std::vector<double> wavelengths, heights;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const double t0 = startL1 + (xs[k] - xs[0]) / cg;
+    const double a1 = harmonicAmplitude(t.column(0), t.column(names[k]), pw.wave.period, 1, t0, t0 + 2.0 * pw.wave.period);
+    if (!(a1 > 0)) return kNaN;
+    wavelengths.push_back(xs[k] / length);
+    heights.push_back(2.0 * a1);
+  }
+  return 1.0 - std::exp(logLinearFit(wavelengths, heights).slope);
 }
 
 struct Row {

@@ -62,6 +62,21 @@ TEST(WaveAnalysis, ZeroUpCrossingHeightsOfASine) {
   EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 2, 8.0, 36.0), 0.05, 1e-9);
 }
 
+TEST(WaveAnalysis, LogLinearFitOfAnExponential) {
+  // An exact exponential: the slope to rounding, no residual.
+  const std::vector<double> x{0.98, 1.98, 2.97, 3.97};
+  std::vector<double> y;
+  for (double v : x) y.push_back(1.4 * std::exp(-0.012 * v));
+  const LogLinearFit exact = logLinearFit(x, y);
+  EXPECT_NEAR(exact.slope, -0.012, 1e-12);
+  EXPECT_NEAR(exact.slopeError, 0.0, 1e-9);
+  // ln y = 0, 1, 0 at x = 0, 1, 2: slope 0; residuals -1/3, 2/3, -1/3, so the slope's standard
+  // error is sqrt((2/3) / (3 - 2) / 2) = sqrt(1/3).
+  const LogLinearFit bent = logLinearFit({0.0, 1.0, 2.0}, {1.0, std::exp(1.0), 1.0});
+  EXPECT_NEAR(bent.slope, 0.0, 1e-12);
+  EXPECT_NEAR(bent.slopeError, std::sqrt(1.0 / 3.0), 1e-12);
+}
+
 TEST(WaveAnalysis, MansardFunkeRecoversIncidentAndReflectedWaves) {
   const double k = 2 * M_PI / 23.1, T = 4.0, w = 2 * M_PI / T, ai = 0.75, ar = 0.12;
   const std::vector<double> x{30.0, 32.3, 36.9};

@@ -27,6 +27,13 @@ struct IndividualWave {
 std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
                                                 double t1, double& meanLevel, int& samples);
 
+// Least squares of ln y = a + slope x (every y > 0): the slope and its standard error. An
+// exponential decay's rate, in time (heightDecay) or along a flume.
+struct LogLinearFit {
+  double slope = 0.0, slopeError = 0.0;
+};
+LogLinearFit logLinearFit(const std::vector<double>& x, const std::vector<double>& y);
+
 // How fast the waves of a record lose height: H(t) ~ exp(-rate t), fitted to ln H of each
 // whole wave at its mid-time (a standing wave's decay, or a gauge's record of a train that dies
 // out). rateError is the fit's standard error; lossPerPeriod = 1 - exp(-rate * period).
