@@ -22,6 +22,8 @@ import os
 import subprocess
 import sys
 
+import numpy
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
@@ -146,20 +148,24 @@ def decay(a, runs):
                 continue
             h = analyze(a, r, t0, t1)["columns"][g["name"]]["mean_height"]
             h1 = first_harmonic_height(r, g["name"], (t0, t1), wave["period"])  # the window holds two whole periods
-            heights.append((g["name"], h, h1))
+            heights.append((g["name"], (g["x"] - piston) / length, h, h1))
             rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) | %.3f |" % (
                 g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h, 100 * (h / wave["height"] - 1), h1))
         lines += ["dp %g m, %.0f s: group velocity %.2f m/s, L = %.1f m." % (r["dp"], r["end"], cg, length), "",
                   "| gauge | x (m) | wavelengths from the piston | window (s) | H, zero up-crossing (m) | first harmonic 2 a1 (m) |",
                   "|---|---|---|---|---|---|"] + rows
         if len(heights) >= 2:
-            (n0, h0, f0), (n1, h1, f1) = heights[0], heights[-1]
+            (n0, _, h0, f0), (n1, _, h1, f1) = heights[0], heights[-1]
             lines += ["", "Decay %s -> %s: %.1f %% (first harmonic: %.1f %%); %s against the target H = %.2f m: %+.1f %%." % (
                 n0, n1, 100 * (1 - h1 / h0), 100 * (1 - f1 / f0), n1, wave["height"], 100 * (h1 / wave["height"] - 1)),
                 "The 2-period window holds one whole wave, whose zero up-crossing height also moves with the "
                 "harmonics (bound and free second harmonics beat along the flume); 2 a1, the amplitude at the paddle "
                 "frequency, does not, and for a Stokes wave it equals the linear (Biesel) target."]
-    return lines
+        fit = [(x, f) for name, x, h, f in heights if name in ("L1", "L2", "L3", "L4")]
+        if len(fit) == 4:  # the speed-against-error report's flume_long axis, the same fit
+            slope = numpy.polyfit([x for x, f in fit], [math.log(f) for x, f in fit], 1)[0]
+            lines += ["", "2 a1 lost per wavelength, least-squares slope of ln 2 a1 against x over L1-L4: %.2f %%." % (
+                100 * (1 - math.exp(slope)))]
     return lines
 
 
