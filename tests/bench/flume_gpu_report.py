@@ -143,14 +143,15 @@ def decay(a, runs):
         for g in gauges:
             t0 = start_l1 + (g["x"] - gauges[0]["x"]) / cg
             t1 = t0 + 2 * wave["period"]
+            wavelengths = (g["x"] - piston) / length
             if t1 > r["end"] + 1e-6:
-                rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |  |" % (g["name"], g["x"], (g["x"] - piston) / length, t0, t1))
+                rows.append("| %s | %.1f | %.2f | window %.1f-%.1f s is past the run's end |  |  |" % (g["name"], g["x"], wavelengths, t0, t1))
                 continue
             h = analyze(a, r, t0, t1)["columns"][g["name"]]["mean_height"]
             h1 = first_harmonic_height(r, g["name"], (t0, t1), wave["period"])  # the window holds two whole periods
-            heights.append((g["name"], (g["x"] - piston) / length, h, h1))
+            heights.append((g["name"], wavelengths, h, h1))
             rows.append("| %s | %.1f | %.2f | %.1f-%.1f | %.3f (%+.1f %% of H) | %.3f |" % (
-                g["name"], g["x"], (g["x"] - piston) / length, t0, t1, h, 100 * (h / wave["height"] - 1), h1))
+                g["name"], g["x"], wavelengths, t0, t1, h, 100 * (h / wave["height"] - 1), h1))
         lines += ["dp %g m, %.0f s: group velocity %.2f m/s, L = %.1f m." % (r["dp"], r["end"], cg, length), "",
                   "| gauge | x (m) | wavelengths from the piston | window (s) | H, zero up-crossing (m) | first harmonic 2 a1 (m) |",
                   "|---|---|---|---|---|---|"] + rows
