@@ -4,7 +4,8 @@
 # (TESTS_TIMEOUT, MEMCHECK_TIMEOUT, BUILDS and RUN_MIN_LEFT shorten the call for a small device budget).
 # One device call, in order of value (TOTAL = seconds it may use):
 #  1. GPU tests and memcheck of the new build, the old build's tests if they fail;
-#  2. flume_long dp 0.1 with --profile: old/new x cap 32/64 (an A/B of speed, and H/dp 15 for the wave);
+#  2. flume_long dp 0.1 with --profile: old/new x cap 32/64 (an A/B of speed, and H/dp 15 for the wave,
+#     the CPU's run of NOTES_WAVES 2026-12-19 (3): the same piston and end time);
 #  3. flume_long dp 0.05 with the fastest passing build, --profile, checkpoint; bench_gpu --from it.
 set -u
 T0=$(date +%s); TOTAL=${TOTAL:-480}
@@ -23,13 +24,13 @@ timeout ${MEMCHECK_TIMEOUT:-100} compute-sanitizer --tool memcheck --error-exitc
 tail -4 $OUT/memcheck.log
 for b in $builds; do
   L=$(left); [ $L -lt ${RUN_MIN_LEFT:-250} ] && break
-  FLUME_TIMEOUT=60 FLUME_ARGS=--profile bash tests/bench/flume_gpu_device.sh $G/$b ${b}_01:flume_long:dp=0.1,run.end_time=46
+  FLUME_TIMEOUT=60 FLUME_ARGS=--profile bash tests/bench/flume_gpu_device.sh $G/$b ${b}_01:flume_long:dp=0.1,solids.1.box.min=[1.5,0],run.end_time=44
 done
 best=$(cd $OUT/runs && /usr/bin/python3 -c "
 import json,glob
 r=[(json.load(open(f)).get('particle_steps_per_s',0), f.split('/')[0]) for f in glob.glob('*_01/summary.json')]
 r=[x for x in r if json.load(open(x[1]+'/summary.json')).get('status')=='done']
-print(max(r)[1][:-3] if r else 'old64')" 2>/dev/null); echo "best build at dp 0.1: $best" | tee -a $OUT/rc.txt
+print(max(r)[1][:-3] if r else 'old64')" 2>/dev/null); echo "best build at dp 0.1: $best" | tee -a $OUT/rc.txt; echo $best > /tmp/sphflume_best  # for device_study.sh
 L=$(left); FT=$(( L - 80 )); [ $FT -gt 270 ] && FT=270
 [ $FT -gt 60 ] && FLUME_TIMEOUT=$FT FLUME_ARGS="--profile --checkpoint-every 20" bash tests/bench/flume_gpu_device.sh $G/$best lam_005:flume_long:dp=0.05,run.end_time=46
 L=$(left)
