@@ -5,7 +5,7 @@
 # One device call, in order of value (TOTAL = seconds it may use):
 #  1. GPU tests and memcheck of the new build, the old build's tests if they fail;
 #  2. flume_long dp 0.1 with --profile: old/new x cap 32/64 (an A/B of speed, and H/dp 15 for the wave,
-#     the CPU's run of NOTES_WAVES 2026-12-19 (3): the same piston and end time);
+#     the piston of the CPU run of NOTES_WAVES 2026-12-19 (3), to 58 s: L4 and L5 past the train's dispersive front);
 #  3. flume_long dp 0.05 with the fastest passing build, --profile, checkpoint; bench_gpu --from it.
 set -u
 T0=$(date +%s); TOTAL=${TOTAL:-480}
@@ -24,7 +24,7 @@ timeout ${MEMCHECK_TIMEOUT:-100} compute-sanitizer --tool memcheck --error-exitc
 tail -4 $OUT/memcheck.log
 for b in $builds; do
   L=$(left); [ $L -lt ${RUN_MIN_LEFT:-250} ] && break
-  FLUME_TIMEOUT=60 FLUME_ARGS=--profile bash tests/bench/flume_gpu_device.sh $G/$b ${b}_01:flume_long:dp=0.1,solids.1.box.min=[1.5,0],run.end_time=44
+  FLUME_TIMEOUT=75 FLUME_ARGS=--profile bash tests/bench/flume_gpu_device.sh $G/$b ${b}_01:flume_long:dp=0.1,solids.1.box.min=[1.5,0],run.end_time=58
 done
 best=$(cd $OUT/runs && /usr/bin/python3 -c "
 import json,glob
@@ -32,7 +32,7 @@ r=[(json.load(open(f)).get('particle_steps_per_s',0), f.split('/')[0]) for f in 
 r=[x for x in r if json.load(open(x[1]+'/summary.json')).get('status')=='done']
 print(max(r)[1][:-3] if r else 'old64')" 2>/dev/null); echo "best build at dp 0.1: $best" | tee -a $OUT/rc.txt; echo $best > /tmp/sphflume_best  # for device_study.sh
 L=$(left); FT=$(( L - 80 )); [ $FT -gt 270 ] && FT=270
-[ $FT -gt 60 ] && FLUME_TIMEOUT=$FT FLUME_ARGS="--profile --checkpoint-every 20" bash tests/bench/flume_gpu_device.sh $G/$best lam_005:flume_long:dp=0.05,run.end_time=46
+[ $FT -gt 60 ] && FLUME_TIMEOUT=$FT FLUME_ARGS="--profile --checkpoint-every 20" bash tests/bench/flume_gpu_device.sh $G/$best lam_005:flume_long:dp=0.05,run.end_time=58
 L=$(left)
 if [ $L -gt 45 ] && [ -f $OUT/runs/lam_005/checkpoint ]; then
   timeout $(( L - 15 )) $G/bench_gpu /work/main/states/scenes --from $OUT/runs/lam_005 > $OUT/bench_from.log 2>&1; echo "bench rc $?" | tee -a $OUT/rc.txt
