@@ -20,7 +20,8 @@ add_executable(sphflume_unit_tests
   unit/test_scene_fuzz.cpp
   unit/test_checkpoint.cpp
   unit/test_plate_forces.cpp
-  unit/test_riemann.cpp)
+  unit/test_riemann.cpp
+  unit/test_positions.cpp)
 target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes"
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
@@ -28,7 +29,7 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
 # simulated once and shared by its checks.
 foreach(suite FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
-              StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure)
+              StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure CompensatedPositions)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
 endforeach()
 set_tests_properties(SceneFuzz PROPERTIES TIMEOUT 60)  # a hang in the reader fails, not stalls, CI

@@ -94,6 +94,10 @@ class CudaBackend final : public Backend<2> {
     }
     static_assert(sizeof(Vec<2>) == sizeof(float2), "Vec<2> must be two packed floats");
     SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.pos, ps.pos.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    if (ps.posLow.size() == size_t(n_))
+      SPH_CUDA_CHECK(cudaMemcpyAsync(b_.posLow, ps.posLow.data(), sizeof(float2) * n_, cudaMemcpyHostToDevice, stream_));
+    else
+      SPH_CUDA_CHECK(cudaMemsetAsync(b_.posLow, 0, sizeof(float2) * n_, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.vrp, vrp.data(), sizeof(float4) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.meta, meta.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
     SPH_CUDA_CHECK(cudaMemcpyAsync(b_.s.id, id.data(), sizeof(unsigned) * n_, cudaMemcpyHostToDevice, stream_));
@@ -105,18 +109,21 @@ class CudaBackend final : public Backend<2> {
 
   void download(ParticleSet<2>& ps) override {
     if (size_t(n_) != ps.size()) throw std::runtime_error("CUDA backend: download into a particle set of another size");
-    std::vector<float2> pos(n_);
+    std::vector<float2> pos(n_), posLow(n_);
     std::vector<float4> vrp(n_);
     std::vector<unsigned> id(n_);
     if (n_ > 0) {
       SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), b_.s.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(posLow.data(), b_.posLow, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
       SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), b_.s.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
       SPH_CUDA_CHECK(cudaMemcpyAsync(id.data(), b_.s.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
     }
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
+    ps.posLow.resize(n_);
     for (int k = 0; k < n_; ++k) {
       const unsigned orig = id[k];
       ps.pos[orig] = Vec<2>{{pos[k].x, pos[k].y}};
+      ps.posLow[orig] = Vec<2>{{posLow[k].x, posLow[k].y}};
       ps.vel[orig] = Vec<2>{{vrp[k].x, vrp[k].y}};
       ps.rho[orig] = std::fabs(vrp[k].z);
     }
@@ -126,7 +133,7 @@ class CudaBackend final : public Backend<2> {
   // next step sorts (or not) and sums exactly as it would have without the round trip.
   void downloadOrdered(OrderedParticles<2>& out) override {
     const bool sortsNext = n_ == 0 || orderStale() || sortEveryStep_;
-    std::vector<float2> pos(n_);
+    std::vector<float2> pos(n_), posLow(n_);
     std::vector<float4> vrp(n_);
     std::vector<unsigned> meta(n_);
     out.ids.resize(n_);
@@ -135,14 +142,17 @@ class CudaBackend final : public Backend<2> {
       SPH_CUDA_CHECK(cudaMemcpyAsync(pos.data(), b_.s.pos, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
       SPH_CUDA_CHECK(cudaMemcpyAsync(vrp.data(), b_.s.vrp, sizeof(float4) * n_, cudaMemcpyDeviceToHost, stream_));
       SPH_CUDA_CHECK(cudaMemcpyAsync(meta.data(), b_.s.meta, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
+      SPH_CUDA_CHECK(cudaMemcpyAsync(posLow.data(), b_.posLow, sizeof(float2) * n_, cudaMemcpyDeviceToHost, stream_));
       SPH_CUDA_CHECK(cudaMemcpyAsync(out.ids.data(), b_.s.id, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
       if (!sortsNext)
         SPH_CUDA_CHECK(cudaMemcpyAsync(out.sortCells.data(), binCell_, sizeof(unsigned) * n_, cudaMemcpyDeviceToHost, stream_));
     }
     SPH_CUDA_CHECK(cudaStreamSynchronize(stream_));
     ParticleSet<2>& ps = out.set;
+    ps.posLow.resize(n_);
     for (int k = 0; k < n_; ++k) {
       ps.pos[k] = Vec<2>{{pos[k].x, pos[k].y}};
+      ps.posLow[k] = Vec<2>{{posLow[k].x, posLow[k].y}};
       ps.vel[k] = Vec<2>{{vrp[k].x, vrp[k].y}};
       ps.rho[k] = std::fabs(vrp[k].z);
       ps.type[k] = uint8_t(meta[k] & kTypeMask);
@@ -198,9 +208,13 @@ class CudaBackend final : public Backend<2> {
     size_t bytes = sortTempBytes_;
     SPH_CUDA_CHECK(cub::DeviceRadixSort::SortPairs(b_.sortTemp, bytes, keys, vals, n_, 0, keyBits_, stream_));
     gather(keys.Current(), vals.Current());
+    // Through the rates' buffer: the last step's rates are spent, the next evaluation writes them.
+    gatherFloat2Kernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), b_.posLow, b_.acc);
+    SPH_CUDA_CHECK_LAUNCH("gatherFloat2Kernel");
+    std::swap(b_.posLow, b_.acc);
     if (b_.ghost) {
-      gatherGhostKernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), b_.ghost, b_.ghostAlt);
-      SPH_CUDA_CHECK_LAUNCH("gatherGhostKernel");
+      gatherFloat2Kernel<<<blocksFor(n_), kBlock, 0, stream_>>>(n_, vals.Current(), b_.ghost, b_.ghostAlt);
+      SPH_CUDA_CHECK_LAUNCH("gatherFloat2Kernel");
       std::swap(b_.ghost, b_.ghostAlt);
     }
     ++sorts_;
@@ -288,7 +302,7 @@ class CudaBackend final : public Backend<2> {
       using K = typename decltype(kernel)::type;
       const PhysicsParams<2>& p = cfg_.physics;
       shiftKernel<K><<<blocksFor(n_), kBlock, 0, stream_>>>(n_, K::make(p.h), 4.f * p.h * p.h, grid_, p, dt, b_.cellStart, b_.s.pos,
-                                                            b_.s.vrp, binCell_, keepMargin_, b_.star.pos, b_.dMax);
+                                                            b_.s.vrp, binCell_, keepMargin_, b_.star.pos, b_.posLow, b_.dMax);
       SPH_CUDA_CHECK_LAUNCH("shiftKernel");
     });
     std::swap(b_.s.pos, b_.star.pos);
@@ -411,6 +425,7 @@ class CudaBackend final : public Backend<2> {
   struct Buffers {
     Arrays s, star;  // state at t^n and predicted state, both in cell order
     DeviceBuffer<unsigned> metaAlt, idAlt;
+    DeviceBuffer<float2> posLow;  // the positions' compensation (physics.hpp, addCompensated), cell order
     DeviceBuffer<float2> acc;
     DeviceBuffer<float> drho;
     DeviceBuffer<float2> densityGradient;  // DensityDiffusion::Renormalized only
@@ -453,6 +468,7 @@ class CudaBackend final : public Backend<2> {
     b_.star.vrp = alloc<float4>(n);
     b_.metaAlt = alloc<unsigned>(n);
     b_.idAlt = alloc<unsigned>(n);
+    b_.posLow = alloc<float2>(n);
     b_.acc = alloc<float2>(n);
     b_.drho = alloc<float>(n);
     if (cfg_.diffusion == DensityDiffusion::Renormalized) b_.densityGradient = alloc<float2>(n);
@@ -512,6 +528,7 @@ class CudaBackend final : public Backend<2> {
     a.acc = b_.acc;
     a.drho = b_.drho;
     a.statePos = b_.s.pos;
+    a.statePosLow = b_.posLow;
     a.stateVrp = b_.s.vrp;
     a.meta = b_.s.meta;
     a.toEnd = b_.motion + parts_;

@@ -173,6 +173,7 @@ struct EvalArgs {
   float* drho;
   // evaluation 2: the corrector, applied in place to the state at t^n
   float2* statePos;
+  float2* statePosLow;  // what each position's float could not hold (physics.hpp, addCompensated)
   float4* stateVrp;
   const unsigned* meta;
   const PartMotion<2>* toEnd;
@@ -311,7 +312,9 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
       Vec<2> v{{s.x, s.y}};
       float rho = fabsf(s.z);
       if (fluidI) {
-        correctFluid(a.dt, r, v, rho, vi, acc, out.drho);
+        Vec<2> rLow = toVec(a.statePosLow[i]);
+        correctFluid(a.dt, r, rLow, v, rho, vi, acc, out.drho);
+        a.statePosLow[i] = toF2(rLow);
       } else {
         const PartMotion<2>& m = a.toEnd[a.meta[i] >> 2];
         correctBoundary(a.dt, r, v, rho, out.drho, m.delta, m.vel, p.rho0);
@@ -399,8 +402,9 @@ __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern
   vrp[i] = v;
 }
 
-// The ghost offsets into cell order after a sort (mDBC only).
-__global__ void __launch_bounds__(kBlock) gatherGhostKernel(int n, const unsigned* __restrict__ order, const float2* __restrict__ in,
+// A per-particle float2 into cell order after a sort: the positions' compensation, and the
+// ghost offsets (mDBC only).
+__global__ void __launch_bounds__(kBlock) gatherFloat2Kernel(int n, const unsigned* __restrict__ order, const float2* __restrict__ in,
                                                             float2* __restrict__ out) {
   const int k = blockIdx.x * blockDim.x + threadIdx.x;
   if (k < n) out[k] = in[order[k]];
@@ -413,7 +417,8 @@ template <class K>
 __global__ void __launch_bounds__(kBlock) shiftKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p, float dt,
                                                       const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,
                                                       const float4* __restrict__ vrp, const unsigned* __restrict__ binCell,
-                                                      float keepMargin, float2* __restrict__ posOut, DeviceMaxima* m) {
+                                                      float keepMargin, float2* __restrict__ posOut, float2* __restrict__ posLow,
+                                                      DeviceMaxima* m) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   const float4 vi = vrp[i];
@@ -430,8 +435,10 @@ __global__ void __launch_bounds__(kBlock) shiftKernel(int n, const K kern, float
     const float r2 = dot(rij, rij);
     if (r2 < support2) addConcentrationPair(p, rij, r2, kern.F(sqrtf(r2)), fabsf(vrp[j].z), sums);
   });
-  const Vec<2> r = ri + particleShift(p, sums, sqrtf(vi.x * vi.x + vi.y * vi.y), dt);
+  Vec<2> r = ri, rLow = toVec(posLow[i]);
+  addCompensated(r, rLow, particleShift(p, sums, sqrtf(vi.x * vi.x + vi.y * vi.y), dt));
   posOut[i] = toF2(r);
+  posLow[i] = toF2(rLow);
   if (!grid.keeps(binCell[i], r[0], r[1], keepMargin)) m->needSort = 1u;  // benign race: every writer stores 1
 }
 

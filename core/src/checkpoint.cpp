@@ -108,7 +108,7 @@ std::string payload(const Checkpoint& c) {
   w.put(uint64_t(s.samples.rows.size()));
   for (const std::vector<double>& row : s.samples.rows) w.put(row);
   const ParticleSet<2>& p = s.particles.set;
-  w.put(p.partNames), w.put(p.pos), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.particles.ids), w.put(s.particles.sortCells);
+  w.put(p.partNames), w.put(p.pos), w.put(p.posLow), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.particles.ids), w.put(s.particles.sortCells);
   return w.bytes();
 }
 
@@ -138,7 +138,7 @@ Checkpoint fromPayload(const std::string& bytes, const std::string& path) {
     s.samples.rows.push_back(std::move(row));
   }
   ParticleSet<2>& p = s.particles.set;
-  r.get(p.partNames), r.get(p.pos), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.particles.ids), r.get(s.particles.sortCells);
+  r.get(p.partNames), r.get(p.pos), r.get(p.posLow), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.particles.ids), r.get(s.particles.sortCells);
   r.finish();
   return c;
 }

@@ -32,6 +32,7 @@ class CpuBackend final : public Backend<D> {
     requireGhostNodes(cfg_, ps);
     const size_t n = ps.size();
     pos_ = ps.pos;
+    posLow_ = ps.posLow.size() == n ? ps.posLow : std::vector<Vec<D>>(n, zeroVec<D>());
     vel_ = ps.vel;
     rho_ = ps.rho;
     type_ = ps.type;
@@ -49,9 +50,11 @@ class CpuBackend final : public Backend<D> {
   }
 
   void download(ParticleSet<D>& ps) override {
+    ps.posLow.resize(pos_.size());
     for (size_t k = 0; k < pos_.size(); ++k) {
       const unsigned orig = id_[k];
       ps.pos[orig] = pos_[k];
+      ps.posLow[orig] = posLow_[k];
       ps.vel[orig] = vel_[k];
       ps.rho[orig] = rho_[k];
     }
@@ -59,7 +62,7 @@ class CpuBackend final : public Backend<D> {
 
   // The cell sort starts from this order every step: it is the state.
   void downloadOrdered(OrderedParticles<D>& out) override {
-    out.set.pos = pos_, out.set.vel = vel_, out.set.rho = rho_, out.set.type = type_, out.set.part = part_;
+    out.set.pos = pos_, out.set.posLow = posLow_, out.set.vel = vel_, out.set.rho = rho_, out.set.type = type_, out.set.part = part_;
     out.ids = id_;
     out.sortCells.clear();
   }
@@ -103,7 +106,7 @@ class CpuBackend final : public Backend<D> {
 #pragma omp parallel for schedule(static) num_threads(threads_)
     for (long i = 0; i < n; ++i) {
       if (type_[i] == kParticleFluid) {
-        correctFluid(dt, pos_[i], vel_[i], rho_[i], velStar_[i], acc_[i], drho_[i]);
+        correctFluid(dt, pos_[i], posLow_[i], vel_[i], rho_[i], velStar_[i], acc_[i], drho_[i]);
       } else {
         const PartMotion<D>& m = toEnd[part_[i]];
         correctBoundary(dt, pos_[i], vel_[i], rho_[i], drho_[i], m.delta, m.vel, rho0);
@@ -153,6 +156,7 @@ class CpuBackend final : public Backend<D> {
     if (m.fault != Fault::None) return;
     cells_.build(pos_.data(), n, cfg_.grid);
     permute(pos_);
+    permute(posLow_);
     permute(vel_);
     permute(rho_);
     permute(type_);
@@ -246,7 +250,7 @@ class CpuBackend final : public Backend<D> {
       shift[size_t(i)] = particleShift(p, sums, std::sqrt(dot(vel_[i], vel_[i])), dt);
     }
 #pragma omp parallel for schedule(static) num_threads(threads_)
-    for (long i = 0; i < n; ++i) pos_[i] += shift[size_t(i)];
+    for (long i = 0; i < n; ++i) addCompensated(pos_[i], posLow_[i], shift[size_t(i)]);
   }
 
   // Each fluid particle's renormalised density gradient (physics.hpp) from its fluid
@@ -385,7 +389,7 @@ class CpuBackend final : public Backend<D> {
   bool timing_ = false;
   PhaseTimes phases_;
   Clock::time_point stepStart_;
-  std::vector<Vec<D>> pos_, vel_, posStar_, velStar_, acc_;
+  std::vector<Vec<D>> pos_, posLow_, vel_, posStar_, velStar_, acc_;
   std::vector<Vec<D>> gradRho_;  // renormalised density gradients (DensityDiffusion::Renormalized only)
   std::vector<Vec<D>> ghost_;    // to each boundary particle's ghost node (BoundaryModel::Modified only)
   std::vector<float> rho_, rhoStar_, drho_, pTerm_;

@@ -79,6 +79,8 @@ TEST(Checkpoint, FileRoundTripKeepsEveryFieldBitForBit) {
   EXPECT_EQ(b.samples.rows, a.samples.rows);
   EXPECT_EQ(b.particles.set.partNames, a.particles.set.partNames);
   EXPECT_TRUE(sameBits(b.particles.set.pos, a.particles.set.pos));
+  EXPECT_EQ(a.particles.set.posLow.size(), a.particles.set.pos.size());
+  EXPECT_TRUE(sameBits(b.particles.set.posLow, a.particles.set.posLow));
   EXPECT_TRUE(sameBits(b.particles.set.vel, a.particles.set.vel));
   EXPECT_TRUE(sameBits(b.particles.set.rho, a.particles.set.rho));
   EXPECT_TRUE(sameBits(b.particles.set.type, a.particles.set.type));

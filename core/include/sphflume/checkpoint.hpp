@@ -12,7 +12,7 @@
 
 namespace sph {
 
-constexpr unsigned kCheckpointFormatVersion = 1;
+constexpr unsigned kCheckpointFormatVersion = 2;  // 2: the positions' compensation (posLow)
 
 struct Checkpoint {
   std::string codeVersion;  // the sph-flume build that wrote it (codeVersion())

@@ -26,7 +26,7 @@ struct SizeEstimate {
 };
 SizeEstimate estimateSize(const Scene& scene);
 constexpr double kHostBytesPerParticle = 200.0;    // generation + the CPU backend's arrays and neighbour lists
-constexpr double kDeviceBytesPerParticle = 110.0;  // the CUDA backend (94-105 B measured, tests/bench/NOTES_GPU.md)
+constexpr double kDeviceBytesPerParticle = 118.0;  // the CUDA backend (94-105 B measured, tests/bench/NOTES_GPU.md, + 8 B posLow)
 
 // Throws SceneError when the scene yields no fluid particle, or when it would need more
 // memory than this machine has (checked before any allocation; the message gives a dp that fits).

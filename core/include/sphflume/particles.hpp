@@ -11,6 +11,9 @@ namespace sph {
 template <int D>
 struct ParticleSet {
   std::vector<Vec<D>> pos, vel;
+  // What each fluid position's float could not hold of its moves (physics.hpp, addCompensated);
+  // empty means zero, as for a generated scene.
+  std::vector<Vec<D>> posLow;
   std::vector<float> rho;
   std::vector<uint8_t> type;   // kParticleFluid / kParticleFixed / kParticleMoving
   std::vector<uint16_t> part;  // index into partNames: which scene object a particle came from

@@ -226,11 +226,27 @@ SPH_HD void predictFluid(float dt, const Vec<D>& r, const Vec<D>& v, float rho, 
   rhoStar = rho + half * drho;
 }
 
+// Positions are floats: at x = 84 m their spacing is 7.6e-6 m, 3e-4 dp at dp 0.025, and a slow
+// particle's move in one step (dt v) is smaller than half of it and rounds away, so that near
+// the far end wall the water creeps into the wall (flume_empty at dp 0.025, NOTES_WAVES
+// 2026-12-19 (4)). rLow carries the part of each move that the float could not hold into the
+// next one (Kahan's compensated sum): the position is the float nearest to the exact sum of its
+// moves, however far from the origin. Needs IEEE arithmetic (no fast-math reassociation).
+template <int D>
+SPH_HD void addCompensated(Vec<D>& r, Vec<D>& rLow, const Vec<D>& move) {
+  for (int d = 0; d < D; ++d) {
+    const float y = move[d] + rLow[d];
+    const float t = r[d] + y;
+    rLow[d] = y - (t - r[d]);
+    r[d] = t;
+  }
+}
+
 // ... and the corrector: phi^{n+1/2} = phi^n + dt/2 * rate(*), phi^{n+1} = 2 phi^{n+1/2} - phi^n.
 template <int D>
-SPH_HD void correctFluid(float dt, Vec<D>& r, Vec<D>& v, float& rho, const Vec<D>& vStar, const Vec<D>& aStar,
+SPH_HD void correctFluid(float dt, Vec<D>& r, Vec<D>& rLow, Vec<D>& v, float& rho, const Vec<D>& vStar, const Vec<D>& aStar,
                          float drhoStar) {
-  r = r + dt * vStar;
+  addCompensated(r, rLow, dt * vStar);
   v = v + dt * aStar;
   rho = rho + dt * drhoStar;
 }
