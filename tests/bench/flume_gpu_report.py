@@ -30,6 +30,7 @@ SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
 from convergence_report import first_harmonic_height  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
+STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
 
 
@@ -164,10 +165,42 @@ def decay(a, runs):
                 "frequency, does not, and for a Stokes wave it equals the linear (Biesel) target."]
         fit = [(x, f) for name, x, h, f in heights if name in ("L1", "L2", "L3", "L4")]
         if len(fit) == 4:  # the speed-against-error report's flume_long axis, the same fit
-            slope = numpy.polyfit([x for x, f in fit], [math.log(f) for x, f in fit], 1)[0]
             lines += ["", "2 a1 lost per wavelength, least-squares slope of ln 2 a1 against x over L1-L4: %.2f %%." % (
-                100 * (1 - math.exp(slope)))]
+                loss_per_wavelength(fit))]
+        lines += steady_train(a, r, wave, gauges[:4], piston, cg, length)
     return lines
+
+
+def loss_per_wavelength(points):
+    """points: [(x in wavelengths, height)]; the fraction lost per wavelength, in %, from the
+    least-squares slope of ln height against x."""
+    slope = numpy.polyfit([x for x, f in points], [math.log(f) for x, f in points], 1)[0]
+    return 100 * (1 - math.exp(slope))
+
+
+def steady_train(a, run, wave, gauges, piston, cg, length):
+    """L1-L4 over one common window in the steady train. The windows that follow the group
+    front by one period see, at the far gauges, the dispersive front of the train (a leading
+    wave 10 % high, then one 15 % low, about 2.5 periods long at L4), which hides part of the
+    loss: NOTES_WAVES, 2026-12-19 (4). This window opens STEADY_PERIODS after the front has
+    passed L4 and lasts three periods; the gauges one wavelength apart see the same phase of
+    any standing pattern the absorber's small reflection makes."""
+    t0 = wave["ramp"] + (gauges[-1]["x"] - piston) / cg + STEADY_PERIODS * wave["period"]
+    t1 = t0 + 3 * wave["period"]
+    if t1 > run["end"] + 1e-6:
+        return ["", "Steady train: the window %.1f-%.1f s is past the run's end (run flume_long to %.0f s)." % (t0, t1, math.ceil(t1))]
+    stats = analyze(a, run, t0, t1)["columns"]
+    rows, h_fit, a_fit = [], [], []
+    for g in gauges:
+        h = stats[g["name"]]["mean_height"]
+        h1 = first_harmonic_height(run, g["name"], (t0, t1), wave["period"])
+        x = (g["x"] - piston) / length
+        h_fit.append((x, h)), a_fit.append((x, h1))
+        rows.append("| %s | %.3f (%+.1f %% of H) | %.3f |" % (g["name"], h, 100 * (h / wave["height"] - 1), h1))
+    return ["", "Steady train, every gauge over %.1f-%.1f s:" % (t0, t1), "",
+            "| gauge | H, zero up-crossing (m) | first harmonic 2 a1 (m) |", "|---|---|---|"] + rows + [
+            "", "Lost per wavelength over L1-L4 in the steady train: H %.2f %%, 2 a1 %.2f %%." % (
+                loss_per_wavelength(h_fit), loss_per_wavelength(a_fit))]
 
 
 def harmonics(a, runs):
