@@ -167,7 +167,7 @@ def decay(a, runs):
         if len(fit) == 4:  # the speed-against-error report's flume_long axis, the same fit
             lines += ["", "2 a1 lost per wavelength, least-squares slope of ln 2 a1 against x over L1-L4: %.2f %%." % (
                 loss_per_wavelength(fit))]
-        lines += steady_train(a, r, wave, gauges[:4], piston, cg, length)
+        lines += steady_train(a, r, wave, [g for g in gauges if g["name"] in ("L1", "L2", "L3", "L4")], piston, cg, length)
     return lines
 
 

@@ -1,6 +1,6 @@
 // Positions far from the origin (physics.hpp, addCompensated): a float at x = 84 m has a spacing
 // of 7.6e-6 m, and a slow particle's move in one step is smaller than half of it. The plain sum
-// loses every such move; the compensated one keeps the position the float nearest to the exact
+// loses every such move; the compensated one keeps the position within one spacing of the exact
 // sum of the moves.
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ TEST(CompensatedPositions, APlainFloatSumLosesEveryMoveFarFromTheOrigin) {
   EXPECT_EQ(x, kStart);  // the failure the compensation exists for: 1 mm lost
 }
 
-TEST(CompensatedPositions, TheCompensatedSumIsTheNearestFloatToTheExactOne) {
+TEST(CompensatedPositions, TheCompensatedSumStaysWithinOneSpacingOfTheExactOne) {
   Vec<2> r{{kStart, 2.0f}}, low = zeroVec<2>();
   const Vec<2> move{{kMove, -kMove}};
   for (int k = 0; k < kSteps; ++k) addCompensated(r, low, move);

@@ -230,8 +230,9 @@ SPH_HD void predictFluid(float dt, const Vec<D>& r, const Vec<D>& v, float rho, 
 // particle's move in one step (dt v) is smaller than half of it and rounds away, so that near
 // the far end wall the water creeps into the wall (flume_empty at dp 0.025, NOTES_WAVES
 // 2026-12-19 (4)). rLow carries the part of each move that the float could not hold into the
-// next one (Kahan's compensated sum): the position is the float nearest to the exact sum of its
-// moves, however far from the origin. Needs IEEE arithmetic (no fast-math reassociation).
+// next one (Kahan's compensated sum): the position stays within one float spacing of the exact
+// sum of its moves, however far from the origin, and r + rLow holds that sum to the rounding of
+// rLow. Needs IEEE arithmetic (no fast-math reassociation).
 template <int D>
 SPH_HD void addCompensated(Vec<D>& r, Vec<D>& rLow, const Vec<D>& move) {
   for (int d = 0; d < D; ++d) {
