@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs on the GPU machine after tests/bench/device_call.sh (issues 10 and 12), over gpu-carry/:
 #   TOTAL=540 bash tests/bench/device_study.sh      (as many calls as the budget allows)
+#   QUEUE="LABEL:SCENE:DP[:KEY=VALUE,...] ..." replaces the queue below (extra --set pairs, split at commas).
 # A queue of whole runs with the flume scheme (mDBC, laminar nu 1e-6), in order: flume_empty at
 # dp 0.05, then flume_empty, breakwater_A and breakwater_B at dp 0.025 (at dp 0.05 the plates,
 # 0.1 m thick, are thinner than 2h - dp with h = 2 dp: the scene check refuses them). Each run
@@ -16,9 +17,11 @@ G=$PWD/gpu-carry; export LD_LIBRARY_PATH=$G
 B=$G/$(cat /tmp/sphflume_best 2>/dev/null || echo new32); echo "build $B" | tee $OUT/rc.txt
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv > $OUT/card.txt 2>&1; cat $OUT/card.txt
 KEEP=/tmp/sphflume_study; mkdir -p $KEEP
-for spec in flume_empty_m005:flume_empty:0.05 flume_empty_m0025:flume_empty:0.025 \
-            breakwater_A_m0025:breakwater_A:0.025 breakwater_B_m0025:breakwater_B:0.025; do
-  IFS=: read -r label scene dp <<< "$spec"; d=$KEEP/$label
+QUEUE=${QUEUE:-"flume_empty_m005:flume_empty:0.05 flume_empty_m0025:flume_empty:0.025
+  breakwater_A_m0025:breakwater_A:0.025 breakwater_B_m0025:breakwater_B:0.025"}
+for spec in $QUEUE; do
+  IFS=: read -r label scene dp extra <<< "$spec"; d=$KEEP/$label
+  sets=(); IFS=, read -ra pairs <<< "${extra:-}"; for kv in "${pairs[@]}"; do sets+=(--set "$kv"); done
   grep -qs '"status": "done"' $d/summary.json && continue
   L=$(left); [ $L -lt 60 ] && break
   if [ -f $d/checkpoint ]; then
@@ -28,7 +31,7 @@ for spec in flume_empty_m005:flume_empty:0.05 flume_empty_m0025:flume_empty:0.02
     echo "### $label: run for $(( L - 30 )) s"; mkdir -p $d
     timeout -s TERM $(( L - 30 )) $B/sphflume run /work/main/states/scenes/$scene.json --backend cuda --out $d \
       --set dp=$dp --set physics.boundary=mdbc --set physics.viscosity=laminar --set physics.nu=1e-6 \
-      --checkpoint-every 5 --profile > $d/log 2>&1
+      "${sets[@]}" --checkpoint-every 5 --profile > $d/log 2>&1
   fi
   echo "$label rc $?" | tee -a $OUT/rc.txt; grep -v "^t = " $d/log | tail -3
 done
