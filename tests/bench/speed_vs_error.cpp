@@ -8,8 +8,8 @@
 //              (states/scenes/standing_wave.json over 10 periods, sph::heightDecay): the flume
 //              wave's loss per wavelength in a case that runs in minutes (issue 10)
 //   flume_long the fraction of the first harmonic's height 2 a1 lost per wavelength along
-//              flume_long.json (gauges L1-L4, one to four wavelengths from the piston), each
-//              gauge over the same two periods of the train (issue 10's measure on the flume)
+//              flume_long.json (gauges L1-L4, one to four wavelengths from the piston), every
+//              gauge over one common window of the steady train (issue 10's measure on the flume)
 // A resolution sweep per case, then the speed-for-accuracy options varied one at a time from
 // the scene's settings. A run that goes unstable is a row with error NaN; a scene the reader
 // rejects (a piston thinner than 2h at a large h/dp) a row with no particles; an option equal
@@ -75,12 +75,14 @@ double groupVelocity(const WaveParameters& w) {
   return 0.5 * (1.0 + 2.0 * kd / std::sinh(2.0 * kd)) * (2.0 * M_PI / w.period) / k;
 }
 
-// issue 10's goal in the flume: the first harmonic 2 a1 at L1-L4 (one wavelength apart), each
-// over two periods of the same part of the train (the window at L1 after the ramp, the travel
-// to L1 and one period; each further gauge's window later by its travel at the group
-// velocity), as tests/bench/flume_gpu_report.py; the loss per wavelength from the least-squares
-// slope of ln 2 a1 against x. 2 a1 rather than the zero up-crossing height, which beats with
-// the bound and free second harmonics along the flume.
+// issue 10's goal in the flume: the first harmonic 2 a1 at L1-L4 (one wavelength apart), all
+// over one common window of the steady train, as tests/bench/flume_gpu_report.py's "Steady
+// train": it opens kSteadyPeriods after the group front has passed L4 (the windows that
+// followed the front by one period saw, at the far gauges, the train's dispersive front and hid
+// half of the loss: NOTES_WAVES 2026-12-19 (4)) and lasts three periods. The loss per
+// wavelength from the least-squares slope of ln 2 a1 against x. 2 a1 rather than the zero
+// up-crossing height, which beats with the bound and free second harmonics along the flume.
+constexpr double kSteadyPeriods = 3.0;  // = STEADY_PERIODS of flume_gpu_report.py
 double flumeDecayPerWavelength(Simulation& sim) {
   const Scene& sc = sim.scene();
   const PistonWave& pw = *sc.solids[1].motion->wave;  // the piston of flume_long.json
@@ -95,13 +97,12 @@ double flumeDecayPerWavelength(Simulation& sim) {
     }
     xs.push_back(g->x);
   }
-  const double startL1 = pw.rampTime + (xs[0] - piston) / cg + pw.wave.period;
-  sim.advanceTo(startL1 + (xs.back() - xs[0]) / cg + 2.0 * pw.wave.period + 0.05);
+  const double t0 = pw.rampTime + (xs.back() - piston) / cg + kSteadyPeriods * pw.wave.period, t1 = t0 + 3.0 * pw.wave.period;
+  sim.advanceTo(t1 + 0.05);
   const SampleTable& t = sim.samples();
   std::vector<double> wavelengths, heights;
   for (size_t k = 0; k < names.size(); ++k) {
-    const double t0 = startL1 + (xs[k] - xs[0]) / cg;
-    const double a1 = harmonicAmplitude(t.column(0), t.column(names[k]), pw.wave.period, 1, t0, t0 + 2.0 * pw.wave.period);
+    const double a1 = harmonicAmplitude(t.column(0), t.column(names[k]), pw.wave.period, 1, t0, t1);
     if (!(a1 > 0)) return kNaN;
     wavelengths.push_back(xs[k] / length);
     heights.push_back(2.0 * a1);
