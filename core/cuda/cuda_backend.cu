@@ -14,6 +14,7 @@
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "cuda_check.cuh"
@@ -60,6 +61,7 @@ class CudaBackend final : public Backend<2> {
     grid_ = gc.grid;
     keepMargin_ = gc.keepMargin;
     if (!(keepMargin_ > 0.f)) sortEveryStep_ = true;
+    listCap_ = chooseListCap(cfg_.cuda.neighbourBuffer);
     numCells_ = grid_.numCells();
     keyBits_ = 1;
     while (keyBits_ < 32 && (1ull << keyBits_) < static_cast<unsigned long long>(numCells_)) ++keyBits_;
@@ -541,8 +543,25 @@ class CudaBackend final : public Backend<2> {
     a.rhoMin = cfg_.rhoMin;
     a.rhoMax = cfg_.rhoMax;
     a.maxima = b_.dMax;
-    interactKernel<K, M, V, Second><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
+    if (listCap_ == 64)
+      interactKernel<K, M, V, Second, 64><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
+    else
+      interactKernel<K, M, V, Second, 32><<<blocksFor(n_, kEvalBlock), kEvalBlock, 0, stream_>>>(a);
     SPH_CUDA_CHECK_LAUNCH("interactKernel");
+  }
+
+  // The force kernels' neighbour buffer: a warp flushes it when one lane's is nearly full, so it
+  // should hold a particle's neighbours, about 4 pi (h/dp)^2 in the bulk (2-D). 32 entries hold
+  // h/dp 1.5's 28; at h/dp 2 (50) they flush twice a walk, and 64 ran flume_long dp 0.1 12 %
+  // faster (NOTES_GPU, 2026-12-19 (4)), while a 56-entry buffer cost 17 % at h/dp 1.41 (its
+  // shared memory). So 64 from 40 expected neighbours (h/dp 1.78) on.
+  int chooseListCap(int requested) const {
+    if (requested == 32 || requested == 64) return requested;
+    if (requested != 0)
+      throw std::invalid_argument("CUDA backend: neighbour buffer " + std::to_string(requested) + " entries; use 32, 64 or 0 (from h/dp)");
+    const float dp2 = cfg_.physics.mass / cfg_.physics.rho0;  // 2-D: mass = rho0 dp^2
+    const float expected = 4.f * float(M_PI) * cfg_.physics.h * cfg_.physics.h / dp2;
+    return expected >= 40.f ? 64 : 32;
   }
 
   BackendConfig<2> cfg_;
@@ -554,6 +573,7 @@ class CudaBackend final : public Backend<2> {
   std::string device_;
   cudaStream_t stream_ = nullptr;
   int n_ = 0;
+  int listCap_ = 32;  // entries of interactKernel's neighbour buffer (chooseListCap)
   size_t parts_ = 1;
   int numCells_ = 0, keyBits_ = 1;
   Buffers b_;

@@ -21,13 +21,9 @@ constexpr int kBlock = 256;
 #endif
 constexpr int kEvalBlock = SPHFLUME_EVAL_BLOCK;  // threads per block of the force evaluations
 static_assert(kEvalBlock % 32 == 0, "the force evaluations' warp votes need whole warps");
-#ifndef SPHFLUME_LIST_CAP
-#define SPHFLUME_LIST_CAP 32
-#endif
 #ifndef SPHFLUME_EVAL_MIN_BLOCKS
 #define SPHFLUME_EVAL_MIN_BLOCKS 10  // blocks per SM the register budget must allow (48 registers at 128 threads)
 #endif
-constexpr int kListCap = SPHFLUME_LIST_CAP;  // neighbours buffered per thread before they are processed
 
 // Reductions of one step, in one small device block copied to the host once per step.
 struct DeviceMaxima {
@@ -196,11 +192,12 @@ struct EvalArgs {
 // Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is
 // fused in, since it needs only the particle's own rates and the state at t^n, which no
 // thread of this evaluation reads.
-template <class K, DensityDiffusion M, ViscosityModel V, bool Second>
+// Cap: neighbours buffered per thread before they are processed (CudaBackend::listCap).
+template <class K, DensityDiffusion M, ViscosityModel V, bool Second, int Cap>
 __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interactKernel(const EvalArgs<K> a) {
   // Buffered neighbours: (stencil row << 14) | offset from the row's first candidate, 2 bytes
   // each, so the buffer leaves most of the SM's 256 KB to L1 (which caches the neighbours).
-  __shared__ unsigned short list[kListCap][kEvalBlock];
+  __shared__ unsigned short list[Cap][kEvalBlock];
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   const unsigned tid = threadIdx.x;
   float maxAcc2 = 0.f, maxVisc = 0.f, maxSpeed2 = 0.f;
@@ -283,7 +280,7 @@ __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interact
     // lanes' buffers fill at different rounds, and flushing lane by lane ran the pair body
     // once per lane that filled instead of once per warp.
     for (unsigned j = begin; __any_sync(0xffffffffu, j < end); j += 4) {
-      if (__any_sync(0xffffffffu, len > kListCap - 4)) flush();
+      if (__any_sync(0xffffffffu, len > Cap - 4)) flush();
       if (j + 4 <= end) {  // four candidates' loads in flight
         const float2 p0 = pos[j], p1 = pos[j + 1], p2 = pos[j + 2], p3 = pos[j + 3];
         test(j, p0);

@@ -39,11 +39,13 @@ long advanceSteps(sph::Simulation& sim, long n, double dtGuess) {
 }
 
 // The CUDA tuning to time, from the environment, so that bench_gpu_device.sh compares
-// variants on one machine: SPHFLUME_CUDA_SORT_EVERY_STEP=1, SPHFLUME_CUDA_SORT_MARGIN=0.1.
+// variants on one machine: SPHFLUME_CUDA_SORT_EVERY_STEP=1, SPHFLUME_CUDA_SORT_MARGIN=0.1,
+// SPHFLUME_CUDA_NEIGHBOUR_BUFFER=32 or 64 (the force kernels' buffer; default from h/dp).
 sph::CudaOptions cudaOptionsFromEnvironment() {
   sph::CudaOptions o;
   if (const char* every = std::getenv("SPHFLUME_CUDA_SORT_EVERY_STEP")) o.sortEveryStep = std::string(every) == "1";
   if (const char* margin = std::getenv("SPHFLUME_CUDA_SORT_MARGIN")) o.sortMargin = float(std::atof(margin));
+  if (const char* buffer = std::getenv("SPHFLUME_CUDA_NEIGHBOUR_BUFFER")) o.neighbourBuffer = std::atoi(buffer);
   return o;
 }
 

@@ -4,7 +4,7 @@
 # (TESTS_TIMEOUT, MEMCHECK_TIMEOUT, BUILDS and RUN_MIN_LEFT shorten the call for a small device budget).
 # One device call, in order of value (TOTAL = seconds it may use):
 #  1. GPU tests and memcheck of the new build, the old build's tests if they fail;
-#  2. flume_long dp 0.1 with --profile: old/new x cap 32/64 (an A/B of speed, and H/dp 15 for the wave,
+#  2. flume_long dp 0.1 with --profile: old and new build (an A/B of speed, and H/dp 15 for the wave,
 #     the piston of the CPU run of NOTES_WAVES 2026-12-19 (3), to 58 s: L4 and L5 past the train's dispersive front);
 #  3. flume_long dp 0.05 with the fastest passing build, --profile, checkpoint; bench_gpu --from it.
 set -u
@@ -14,9 +14,9 @@ G=$PWD/gpu-carry; export LD_LIBRARY_PATH=$G; mkdir -p /work && ln -sfn "$PWD" /w
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv > $OUT/card.txt 2>&1; cat $OUT/card.txt
 timeout ${TESTS_TIMEOUT:-170} $G/sphflume_gpu_tests > $OUT/gpu_tests.log 2>&1; rc=$?; echo "new gpu tests rc $rc" | tee -a $OUT/rc.txt
 tail -25 $OUT/gpu_tests.log
-builds=${BUILDS:-old32 new32 old64 new64}
+builds=${BUILDS:-old new}
 if [ $rc -ne 0 ]; then
-  builds="old32 old64"
+  builds="old"
   timeout 150 $G/sphflume_gpu_tests_old > $OUT/gpu_tests_old.log 2>&1; echo "old gpu tests rc $?" | tee -a $OUT/rc.txt
   tail -25 $OUT/gpu_tests_old.log
 fi
@@ -30,7 +30,7 @@ best=$(cd $OUT/runs && /usr/bin/python3 -c "
 import json,glob
 r=[(json.load(open(f)).get('particle_steps_per_s',0), f.split('/')[0]) for f in glob.glob('*_01/summary.json')]
 r=[x for x in r if json.load(open(x[1]+'/summary.json')).get('status')=='done']
-print(max(r)[1][:-3] if r else 'old64')" 2>/dev/null); echo "best build at dp 0.1: $best" | tee -a $OUT/rc.txt; echo $best > /tmp/sphflume_best  # for device_study.sh
+print(max(r)[1][:-3] if r else 'old')" 2>/dev/null); echo "best build at dp 0.1: $best" | tee -a $OUT/rc.txt; echo $best > /tmp/sphflume_best  # for device_study.sh
 L=$(left); FT=$(( L - 80 )); [ $FT -gt 270 ] && FT=270
 [ $FT -gt 60 ] && FLUME_TIMEOUT=$FT FLUME_ARGS="--profile --checkpoint-every 20" bash tests/bench/flume_gpu_device.sh $G/$best lam_005:flume_long:dp=0.05,run.end_time=58
 L=$(left)

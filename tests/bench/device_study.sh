@@ -7,14 +7,14 @@
 # 0.1 m thick, are thinner than 2h - dp with h = 2 dp: the scene check refuses them). Each run
 # keeps a checkpoint every 5 s in /tmp/sphflume_study on the device; a later call on the same
 # warm machine resumes the unfinished one and goes on down the queue. The build is the one
-# device_call.sh found fastest among those that passed (/tmp/sphflume_best), new32 otherwise.
+# device_call.sh found fastest among those that passed (/tmp/sphflume_best), new otherwise.
 # Every run comes back without its checkpoint in study.tar.gz; read it with
 # tests/bench/flume_gpu_report.py and states/convergence_report.py.
 set -u
 T0=$(date +%s); TOTAL=${TOTAL:-540}
 left() { echo $(( TOTAL - ($(date +%s) - T0) )); }
 G=$PWD/gpu-carry; export LD_LIBRARY_PATH=$G
-B=$G/$(cat /tmp/sphflume_best 2>/dev/null || echo new32); echo "build $B" | tee $OUT/rc.txt
+B=$G/$(cat /tmp/sphflume_best 2>/dev/null || echo new); echo "build $B" | tee $OUT/rc.txt
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv > $OUT/card.txt 2>&1; cat $OUT/card.txt
 KEEP=/tmp/sphflume_study; mkdir -p $KEEP
 QUEUE=${QUEUE:-"flume_empty_m005:flume_empty:0.05 flume_empty_m0025:flume_empty:0.025

@@ -21,6 +21,7 @@ namespace sph {
 struct CudaOptions {
   float sortMargin = 0.05f;    // the extra cell height, a fraction of 2h
   bool sortEveryStep = false;  // sort before every step anyway (for comparing the two)
+  int neighbourBuffer = 0;     // force kernels' buffer per thread, 32 or 64 entries; 0: from h/dp (CudaBackend)
 };
 
 template <int D>
