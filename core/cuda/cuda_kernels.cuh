@@ -192,7 +192,7 @@ struct EvalArgs {
 // Second = false: writes the rates and reduces the dt maxima. Second = true: the corrector is
 // fused in, since it needs only the particle's own rates and the state at t^n, which no
 // thread of this evaluation reads.
-// Cap: neighbours buffered per thread before they are processed (CudaBackend::listCap).
+// Cap: neighbours buffered per thread before they are processed (CudaBackend::chooseListCap).
 template <class K, DensityDiffusion M, ViscosityModel V, bool Second, int Cap>
 __global__ void __launch_bounds__(kEvalBlock, SPHFLUME_EVAL_MIN_BLOCKS) interactKernel(const EvalArgs<K> a) {
   // Buffered neighbours: (stencil row << 14) | offset from the row's first candidate, 2 bytes
