@@ -188,6 +188,20 @@ nlohmann::json profileJson(const sph::RunProfile& p) {
   return j;
 }
 
+// " (4 in 'A_row1_plate2', 2 in 'piston'; the first at x = 31.2, z = 5.9 m)", or nothing.
+std::string insideWhere(const sph::FluidAudit& a) {
+  if (a.insideBySolid.empty()) return "";
+  std::ostringstream s;
+  s << " (";
+  const char* sep = "";
+  for (const auto& [name, count] : a.insideBySolid) {
+    s << sep << count << " in '" << name << "'";
+    sep = ", ";
+  }
+  s << std::fixed << std::setprecision(2) << "; the first at x = " << a.insideAt.front()[0] << ", z = " << a.insideAt.front()[1] << " m)";
+  return s.str();
+}
+
 // The fluid audit of the run's last state, on stderr and in the summary; a particle lost, beyond
 // the domain or inside a solid (a leak through a wall or a plate), or a volume past its bound,
 // is a warning the summary keeps.
@@ -197,8 +211,8 @@ nlohmann::json auditJson(const sph::Simulation& sim, const sph::FluidAudit& a, n
   const bool intact = a.missing == 0 && a.outsideDomain == 0 && a.insideSolid == 0 && std::fabs(change) <= bound;
   std::ostringstream text;
   text << "fluid audit at t = " << sim.time() << " s: " << a.missing << " missing, " << a.outsideDomain << " outside the domain, "
-       << a.insideSolid << " inside a solid, volume " << std::showpos << std::setprecision(3) << 100.0 * change << std::noshowpos
-       << " % (bound " << 100.0 * bound << " %)";
+       << a.insideSolid << " inside a solid" << insideWhere(a) << ", volume " << std::showpos << std::setprecision(3) << 100.0 * change
+       << std::noshowpos << " % (bound " << 100.0 * bound << " %)";
   if (intact) {
     std::cerr << "sphflume: " << text.str() << "\n";
   } else {
@@ -207,8 +221,16 @@ nlohmann::json auditJson(const sph::Simulation& sim, const sph::FluidAudit& a, n
     std::cerr << "sphflume: warning: " << w << "\n";
     warnings.push_back(w);
   }
-  return {{"intact", intact},       {"missing", a.missing},         {"outside_domain", a.outsideDomain},
-          {"inside_solid", a.insideSolid}, {"volume_change", change}, {"volume_bound", bound}};
+  nlohmann::json at = nlohmann::json::array();
+  for (const sph::Point2& p : a.insideAt) at.push_back({p[0], p[1]});
+  return {{"intact", intact},
+          {"missing", a.missing},
+          {"outside_domain", a.outsideDomain},
+          {"inside_solid", a.insideSolid},
+          {"inside_by_solid", a.insideBySolid},
+          {"inside_at", at},
+          {"volume_change", change},
+          {"volume_bound", bound}};
 }
 
 void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const Outcome& o) {

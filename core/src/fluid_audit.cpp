@@ -24,7 +24,10 @@ FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, double t, doubl
     for (const Solid& s : sc.solids) {
       const Motion* m = s.motion.get();
       const Point2 atRest = m ? Point2{p[0] - (m->x(t) - m->x(0.0)), p[1] - (m->z(t) - m->z(0.0))} : p;
-      if (deepInside(s.shape, atRest, sc.dp)) ++a.insideSolid;
+      if (!deepInside(s.shape, atRest, sc.dp)) continue;
+      ++a.insideSolid;
+      ++a.insideBySolid[s.name];
+      if (a.insideAt.size() < FluidAudit::kInsidePositionsKept) a.insideAt.push_back(p);
     }
   }
   return a;

@@ -28,7 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
-from convergence_report import first_harmonic_height  # noqa: E402  (2 a1, the measure the study uses too)
+from convergence_report import first_harmonic_height, harmonic_amplitude  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
@@ -167,40 +167,64 @@ def decay(a, runs):
         if len(fit) == 4:  # the speed-against-error report's flume_long axis, the same fit
             lines += ["", "2 a1 lost per wavelength, least-squares slope of ln 2 a1 against x over L1-L4: %.2f %%." % (
                 loss_per_wavelength(fit))]
-        lines += steady_train(a, r, wave, [g for g in gauges if g["name"] in ("L1", "L2", "L3", "L4")], piston, cg, length)
+        lines += steady_train(a, r, wave, scene["gauges"], piston, cg, length)
     return lines
 
 
 def loss_per_wavelength(points):
     """points: [(x in wavelengths, height)]; the fraction lost per wavelength, in %, from the
     least-squares slope of ln height against x."""
-    slope = numpy.polyfit([x for x, f in points], [math.log(f) for x, f in points], 1)[0]
-    return 100 * (1 - math.exp(slope))
+    return loss_with_error(points)[0]
+
+
+def loss_with_error(points):
+    """(loss per wavelength in %, its standard error in %) from the least-squares slope of ln
+    height against x; the error from the residuals (n - 2 degrees of freedom), None for two
+    points."""
+    x = numpy.array([p[0] for p in points])
+    y = numpy.log([p[1] for p in points])
+    slope, icpt = numpy.polyfit(x, y, 1)
+    se = None
+    if len(points) > 2:
+        res = y - (slope * x + icpt)
+        se = 100 * math.sqrt((res ** 2).sum() / (len(points) - 2) / ((x - x.mean()) ** 2).sum())
+    return 100 * (1 - math.exp(slope)), se
 
 
 def steady_train(a, run, wave, gauges, piston, cg, length):
-    """L1-L4 over one common window in the steady train. The windows that follow the group
-    front by one period see, at the far gauges, the dispersive front of the train (a leading
-    wave 10 % high, then one 15 % low, about 2.5 periods long at L4), which hides part of the
-    loss: NOTES_WAVES, 2026-12-19 (4). This window opens STEADY_PERIODS after the front has
-    passed L4 and lasts three periods; the gauges one wavelength apart see the same phase of
-    any standing pattern the absorber's small reflection makes."""
-    t0 = wave["ramp"] + (gauges[-1]["x"] - piston) / cg + STEADY_PERIODS * wave["period"]
+    """Every gauge from L1 to L4 over one common window in the steady train. The windows that
+    follow the group front by one period see, at the far gauges, the dispersive front of the
+    train (a leading wave 10 % high, then one 15 % low, about 2.5 periods long at L4), which hides
+    part of the loss: NOTES_WAVES, 2026-12-19 (4). This window opens STEADY_PERIODS after the
+    front has passed L4 and lasts three periods; the gauges one wavelength apart see the same
+    phase of any standing pattern the absorber's small reflection makes. a2 and a3 show the
+    free harmonics the paddle sheds beating against the bound ones (NOTES_WAVES, 2026-12-20
+    (2)): H moves with them, 2 a1 hardly."""
+    ends = [g for g in gauges if g["name"] in ("L1", "L4")]
+    t0 = wave["ramp"] + (ends[-1]["x"] - piston) / cg + STEADY_PERIODS * wave["period"]
     t1 = t0 + 3 * wave["period"]
     if t1 > run["end"] + 1e-6:
         return ["", "Steady train: the window %.1f-%.1f s is past the run's end (run flume_long to %.0f s)." % (t0, t1, math.ceil(t1))]
     stats = analyze(a, run, t0, t1)["columns"]
-    rows, h_fit, a_fit = [], [], []
-    for g in gauges:
+    between = sorted((g for g in gauges if ends[0]["x"] <= g["x"] <= ends[-1]["x"]), key=lambda g: g["x"])
+    rows, h_fit, a_fit = [], {}, {}
+    for g in between:
         h = stats[g["name"]]["mean_height"]
         h1 = first_harmonic_height(run, g["name"], (t0, t1), wave["period"])
+        a2, a3 = (harmonic_amplitude(run, g["name"], (t0, t1), wave["period"], n) for n in (2, 3))
         x = (g["x"] - piston) / length
-        h_fit.append((x, h)), a_fit.append((x, h1))
-        rows.append("| %s | %.3f (%+.1f %% of H) | %.3f |" % (g["name"], h, 100 * (h / wave["height"] - 1), h1))
+        h_fit[g["name"]], a_fit[g["name"]] = (x, h), (x, h1)
+        rows.append("| %s | %.1f | %.3f (%+.1f %% of H) | %.3f | %.3f | %.3f |" % (
+            g["name"], g["x"], h, 100 * (h / wave["height"] - 1), h1, a2, a3))
+    four = [n for n in ("L1", "L2", "L3", "L4") if n in h_fit]
+    h_all, a_all = loss_with_error(list(h_fit.values())), loss_with_error(list(a_fit.values()))
     return ["", "Steady train, every gauge over %.1f-%.1f s:" % (t0, t1), "",
-            "| gauge | H, zero up-crossing (m) | first harmonic 2 a1 (m) |", "|---|---|---|"] + rows + [
+            "| gauge | x (m) | H, zero up-crossing (m) | first harmonic 2 a1 (m) | a2 (m) | a3 (m) |",
+            "|---|---|---|---|---|---|"] + rows + [
             "", "Lost per wavelength over L1-L4 in the steady train: H %.2f %%, 2 a1 %.2f %%." % (
-                loss_per_wavelength(h_fit), loss_per_wavelength(a_fit))]
+                loss_per_wavelength([h_fit[n] for n in four]), loss_per_wavelength([a_fit[n] for n in four])),
+            "Over all %d gauges from L1 to L4 (slope and its standard error): H %.2f +- %.2f %%, 2 a1 %.2f +- %.2f %%." % (
+                len(rows), h_all[0], h_all[1], a_all[0], a_all[1])]
 
 
 def harmonics(a, runs):

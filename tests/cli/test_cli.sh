@@ -36,7 +36,7 @@ for key in backend device particles fluid_particles steps sim_time wall_s partic
 done
 # Every run ends with the fluid audit (fluid_audit.hpp): on stderr, and intact in the summary.
 grep -q "fluid audit at t = .*: 0 missing, 0 outside the domain, 0 inside a solid" "$tmp/err" || { echo "FAIL: no fluid audit on stderr"; cat "$tmp/err"; fail=1; }
-python3 -c "import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))['fluid_audit']['intact'] is True else 1)" "$tmp/r/summary.json" \
+python3 -c "import json, sys; a = json.load(open(sys.argv[1]))['fluid_audit']; sys.exit(0 if a['intact'] is True and a['inside_by_solid'] == {} and a['inside_at'] == [] else 1)" "$tmp/r/summary.json" \
   || { echo "FAIL: summary's fluid_audit is not intact"; cat "$tmp/r/summary.json"; fail=1; }
 head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressure_column" || { echo "FAIL: gauges.csv header"; fail=1; }
 # Plate forces from the face probes: at t = 0 the water stands still, so the upstream face of

@@ -60,7 +60,8 @@ inline void expectFluidIntact(const FluidReport& r) {
               r.time, a.missing, a.outsideDomain, a.insideSolid, r.volumeChange, r.volumeBound);
   EXPECT_EQ(a.missing, 0) << "fluid particles lost by the backend";
   EXPECT_EQ(a.outsideDomain, 0) << "fluid particles beyond the domain";
-  EXPECT_EQ(a.insideSolid, 0) << "fluid particles inside a solid";
+  EXPECT_EQ(a.insideSolid, 0) << "fluid particles inside a solid, the first at x = " << (a.insideAt.empty() ? NAN : a.insideAt[0][0])
+                              << ", z = " << (a.insideAt.empty() ? NAN : a.insideAt[0][1]);
   EXPECT_LE(std::fabs(r.volumeChange), r.volumeBound) << "the fluid volume changed by " << r.volumeChange;
 }
 

@@ -41,9 +41,20 @@ TEST(FluidAudit, FindsAParticleInsideAWallButNotOnePressedAgainstIt) {
   Start s;
   const Shape& tank = tankOf(s.scene);
   s.g.particles.pos[s.fluid] = Vec<2>{{float(tank.min[0] - s.scene.dp), float(tank.min[1] + 0.1)}};
-  EXPECT_EQ(s.audit().insideSolid, 1);
+  const FluidAudit leak = s.audit();
+  EXPECT_EQ(leak.insideSolid, 1);
+  // It says which solid and where, so a leak can be found.
+  ASSERT_EQ(leak.insideBySolid.size(), 1u);
+  EXPECT_EQ(leak.insideBySolid.begin()->second, 1);
+  const std::string& wall = leak.insideBySolid.begin()->first;
+  const auto solid = std::find_if(s.scene.solids.begin(), s.scene.solids.end(), [&](const Solid& x) { return x.name == wall; });
+  ASSERT_NE(solid, s.scene.solids.end());
+  EXPECT_EQ(solid->shape.kind, Shape::Kind::Tank);
+  ASSERT_EQ(leak.insideAt.size(), 1u);
+  EXPECT_NEAR(leak.insideAt[0][0], tank.min[0] - s.scene.dp, 1e-6);
   s.g.particles.pos[s.fluid][0] = float(tank.min[0] - 0.4 * s.scene.dp);  // in the half spacing in front of the wall
   EXPECT_EQ(s.audit().insideSolid, 0);
+  EXPECT_TRUE(s.audit().insideBySolid.empty());
 }
 
 TEST(FluidAudit, FindsADensityDriftPastTheVolumeBound) {

@@ -3,6 +3,10 @@
 // handed back exactly once, none beyond the domain, none inside a solid (a leak through a wall
 // or a plate), and the fluid volume. The CLI takes it at the end of every run; the physics
 // tests end with it (tests/unit/particle_checks.hpp).
+#include <map>
+#include <string>
+#include <vector>
+
 #include "particles.hpp"
 #include "scene.hpp"
 
@@ -13,6 +17,11 @@ struct FluidAudit {
   long outsideDomain = 0;  // fluid particle centres beyond the scene's domain
   long insideSolid = 0;    // fluid particles at least dp/2 deep inside a solid, at the solid's pose now
   double volume = 0.0;     // sum of m / rho over the fluid
+  // Where a leak is: the count per solid's name and the first few positions, so a user (or a
+  // developer reading a GPU run's summary) can find the plate or wall it went through.
+  std::map<std::string, long> insideBySolid;
+  std::vector<Point2> insideAt;
+  static constexpr size_t kInsidePositionsKept = 8;
 };
 
 // Deeper than dp/2 inside the shape in all four lattice directions: past the centres of its
