@@ -314,6 +314,11 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
     pw.order = int(w.inRange("order", 1, 1, 2, "1: linear (Biesel), 2: with Madsen's second-order correction"));
     if (!(sc.physics.gravity > 0.0)) w.fail("", "needs gravity > 0");
     const double L = wavelength(pw.wave);
+    const double kd = wavenumber(pw.wave) * pw.wave.depth;
+    if (pw.order == 2 && kd > kMadsenMaxKd)
+      sc.warnings.push_back(w.at("order") + " = 2 adds Madsen's (1971) long-wave correction, but kd = " + fmt(kd) + " > " +
+                            fmt(kMadsenMaxKd) + ": at kd 1.63 it made the free second harmonic a third larger instead of " +
+                            "cancelling it (tests/bench/NOTES_WAVES.md, 2026-12-20 (2)); use order 1 here");
     if (pw.wave.height > micheLimitHeight(pw.wave))
       sc.warnings.push_back(w.at("height") + " = " + fmt(pw.wave.height) + " m exceeds Miche's breaking limit " +
                             fmt(micheLimitHeight(pw.wave)) + " m (H/L <= 0.142 tanh kd, L = " + fmt(L) + " m): the wave will break");

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "sphflume/scene.hpp"
 #include "sphflume/wave_analysis.hpp"
 #include "sphflume/wave_theory.hpp"
 
@@ -33,6 +34,19 @@ TEST(WaveTheory, PistonRampsInAndMovesWithTheStroke) {
   // Madsen (1971) for kd = 1.63: H^2/(32 d) (3 cosh kd / sinh^3 kd - 2/m1) with cosh 2.64,
   // sinh 2.45, m1 = 1.48: 0.01172 * (0.539 - 1.351) = -0.0095 m, about 1 % of the stroke.
   EXPECT_NEAR(p.secondOrderAmplitude(), -0.0095, 1e-4);
+}
+
+// The flume scenes' wave (kd 1.63) is generated at first order; asking for Madsen's long-wave
+// correction there is a warning that names the field, kd and the remedy.
+TEST(WaveTheory, MadsenBeyondLongWavesIsAWarning) {
+  auto madsenWarnings = [](const Scene& sc) {
+    long n = 0;
+    for (const std::string& w : sc.warnings) n += w.find("Madsen") != std::string::npos && w.find("kd = 1.6") != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(madsenWarnings(readScene(SPHFLUME_SCENES "/flume_short.json")), 0);
+  const Scene second = readScene(SPHFLUME_SCENES "/flume_short.json", {parseOverride("solids.1.motion.wave.order=2")});
+  EXPECT_EQ(madsenWarnings(second), 1);
 }
 
 TEST(WaveTheory, BreakingLimits) {

@@ -18,8 +18,13 @@ double micheLimitHeight(const WaveParameters& w);
 double mccowanLimitHeight(const WaveParameters& w);
 
 // Piston displacement X(t) for a regular wave: (S/2) sin(omega t) times a cosine ramp over
-// rampTime, plus, for order 2, Madsen's (1971) sin(2 omega t) term that cancels the free
+// rampTime, plus, for order 2, Madsen's (1971) sin(2 omega t) term meant to cancel the free
 // second harmonic: [H^2 / (32 d)] (3 cosh kd / sinh^3 kd - 2 / m1), m1 = H/S (Biesel).
+// Madsen derived it for long waves. In the flume scenes' wave (kd = 1.63) it made the free
+// second harmonic a third larger instead of cancelling it (0.052 against 0.039 m at dp 0.1,
+// tests/bench/NOTES_WAVES.md 2026-12-20 (2)), so those scenes use order 1, and a scene asking
+// for order 2 above kd = 1 (tanh kd 0.76: no longer a long wave) gets a warning.
+constexpr double kMadsenMaxKd = 1.0;
 struct PistonWave {
   WaveParameters wave;
   double rampTime = 0.0;
