@@ -123,23 +123,26 @@ def paddle_period(scene):
 
 
 def first_harmonic_height(run, gauge, window, period):
-    """2 a1 at the paddle frequency (harmonic_amplitude). One wave's zero up-crossing height
+    """2 a1 at the paddle frequency (harmonic_amplitudes). One wave's zero up-crossing height
     also moves with the harmonics that the plates shed."""
-    return 2 * harmonic_amplitude(run, gauge, window, period, 1)
+    return 2 * harmonic_amplitudes(run, gauge, window, period, (1,))[0]
 
 
-def harmonic_amplitude(run, gauge, window, period, n):
-    """a_n, the amplitude at n times the paddle frequency: the Fourier projection over the
-    window's samples (exact for each harmonic when the window holds whole periods, as
-    21.6-29.6 s holds two of 4 s)."""
+def harmonic_amplitudes(run, gauge, window, period, orders):
+    """[a_n for n in orders], the amplitudes at n times the paddle frequency from one read of
+    the gauge: the Fourier projection over the window's samples (exact for each harmonic when
+    the window holds whole periods, as 21.6-29.6 s holds two of 4 s)."""
     import csv
     with open(os.path.join(run["dir"], "gauges.csv")) as f:
         rows = [(float(r["time"]), float(r[gauge])) for r in csv.DictReader(f)]
     rows = [(t, z) for t, z in rows if window[0] <= t < window[1]]
-    w = 2 * math.pi * n / period
-    c = sum(z * math.cos(w * t) for t, z in rows) * 2 / len(rows)
-    s = sum(z * math.sin(w * t) for t, z in rows) * 2 / len(rows)
-    return math.hypot(c, s)
+    amplitudes = []
+    for n in orders:
+        w = 2 * math.pi * n / period
+        c = sum(z * math.cos(w * t) for t, z in rows) * 2 / len(rows)
+        s = sum(z * math.sin(w * t) for t, z in rows) * 2 / len(rows)
+        amplitudes.append(math.hypot(c, s))
+    return amplitudes
 
 
 def measure(a, runs):

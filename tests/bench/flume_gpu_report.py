@@ -28,7 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
-from convergence_report import first_harmonic_height, harmonic_amplitude  # noqa: E402  (2 a1, the measure the study uses too)
+from convergence_report import first_harmonic_height, harmonic_amplitudes  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
@@ -210,8 +210,8 @@ def steady_train(a, run, wave, gauges, piston, cg, length):
     rows, h_fit, a_fit = [], {}, {}
     for g in between:
         h = stats[g["name"]]["mean_height"]
-        h1 = first_harmonic_height(run, g["name"], (t0, t1), wave["period"])
-        a2, a3 = (harmonic_amplitude(run, g["name"], (t0, t1), wave["period"], n) for n in (2, 3))
+        a1, a2, a3 = harmonic_amplitudes(run, g["name"], (t0, t1), wave["period"], (1, 2, 3))
+        h1 = 2 * a1
         x = (g["x"] - piston) / length
         h_fit[g["name"]], a_fit[g["name"]] = (x, h), (x, h1)
         rows.append("| %s | %.1f | %.3f (%+.1f %% of H) | %.3f | %.3f | %.3f |" % (
