@@ -394,14 +394,14 @@ __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern
     addGhostPair(p, rgj, kern.W(d), kern.F(d), vrp[j].z, sums);
   });
   const Vec<2> ri = toVec(pos[i]);
-  const float contact2 = contactRadius2(p), wAtDp = kern.W(sqrtf(contact2));
+  const float contact2 = contactRadius2(p), wAtContact = kern.W(sqrtf(contact2));
   float contact = 0.f;
   forEachStencilCandidate(grid, cellStart, ri, [&](unsigned j) {
     if ((meta[j] & kTypeMask) != kParticleFluid) return;
     const Vec<2> rij = ri - toVec(pos[j]);
     const float r2 = dot(rij, rij);
     if (r2 >= contact2) return;
-    contact += contactDensity(p, kern.W(sqrtf(r2)), wAtDp);
+    contact += contactDensity(p, kern.W(sqrtf(r2)), wAtContact);
   });
   const float rho = ghostBoundaryDensity(p, sums, toGhost) + contact;
   float4 v = vrp[i];

@@ -197,7 +197,7 @@ class CpuBackend final : public Backend<D> {
     const K kernel = K::make(p.h);
     const float support2 = 4.f * p.h * p.h;
     const float contact2 = contactRadius2(p);
-    const float wAtDp = kernel.W(std::sqrt(contact2));
+    const float wAtContact = kernel.W(std::sqrt(contact2));
     const long n = long(r.size());
     std::atomic<bool> outOfMemory{false};  // the scratch list could not grow (rethrown after the region)
 #pragma omp parallel num_threads(threads_)
@@ -231,7 +231,7 @@ class CpuBackend final : public Backend<D> {
         }
         for (size_t k = 0; k < count; ++k) {
           const Vec<D> rij = r[i] - r[near[k]];
-          contact += contactDensity(p, kernel.W(std::sqrt(dot(rij, rij))), wAtDp);
+          contact += contactDensity(p, kernel.W(std::sqrt(dot(rij, rij))), wAtContact);
         }
         rho[i] = ghostBoundaryDensity(p, sums, ghost_[size_t(i)]) + contact;
       }

@@ -81,19 +81,27 @@ SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s,
 // Contact: the ghost node samples water a few dp out, which has not felt a jet aimed at the
 // wall, and a wall at rho0 does not push back on water at rho0 or in tension, so with the ghost
 // alone jets at 3 m/s coasted through 4-dp plates and into the bed (dam_break_plates at dp
-// 0.005, stopped at 0.41 s). So each fluid particle closer to a wall particle than the lattice
-// spacing dp adds kContactStiffness m (W(r) - W(dp)) to the wall's density: nothing while the
-// water keeps its spacing (a lattice's nearest pair is dp apart), a steep rise as it closes in.
-// It depends on positions only, so it stores no energy from one step to the next: keeping the
-// larger of the ghost's density and a dynamic boundary's integrated one instead held the plates
-// too, but its ratchet raised the standing wave's loss from 1.9 to 4.6 % per period, and a
-// relaxed version (a damper) to 8 %; this costs 1.9 -> 2.7 %. Stiffness 1 still let the surge
-// through the far wall (0.53 s), 4 holds everything (tests/bench/NOTES_WAVES.md, 2026-12-20 (3)).
+// 0.005, stopped at 0.41 s). So each fluid particle closer to a wall particle than
+// kContactRadius dp adds kContactStiffness m (W(r) - W(kContactRadius dp)) to the wall's density:
+// nothing while the water keeps its spacing, a steep rise as it closes in. The radius sits under
+// dp because water at rest is compressed by up to g d / c0^2 = 1 % at the bed (c0 = 10 sqrt(g d)),
+// which brings its first row a little closer than dp: with the radius at dp the resting bed and
+// walls were always in contact, and the standing wave lost 2.7 % per period instead of 2.2 %
+// (ghost alone 1.9 %). It depends on positions only, so it stores no energy from one step to the
+// next: keeping the larger of the ghost's density and a dynamic boundary's integrated one instead
+// held the plates too, but its ratchet raised the standing wave's loss to 4.6 % per period, and a
+// relaxed version (a damper) to 8 %. Stiffness 1 let the surge through the far wall (0.53 s);
+// 4 holds everything to 2 s (tests/bench/NOTES_WAVES.md, 2026-12-20 (3) and (4)).
 constexpr float kContactStiffness = 4.f;
+constexpr float kContactRadius = 0.9f;  // in dp
 
-SPH_HD float contactRadius2(const PhysicsParams<2>& p) { return p.mass / p.rho0; }  // dp^2 (mass = rho0 dp^2)
+SPH_HD float contactRadius2(const PhysicsParams<2>& p) {  // mass = rho0 dp^2
+  return kContactRadius * kContactRadius * p.mass / p.rho0;
+}
 
-// Fluid neighbour j at W(r_bj), r_bj < dp; wAtDp = W(dp).
-SPH_HD float contactDensity(const PhysicsParams<2>& p, float W, float wAtDp) { return kContactStiffness * p.mass * (W - wAtDp); }
+// Fluid neighbour j at W(r_bj), r_bj < kContactRadius dp; wAtContact = W(kContactRadius dp).
+SPH_HD float contactDensity(const PhysicsParams<2>& p, float W, float wAtContact) {
+  return kContactStiffness * p.mass * (W - wAtContact);
+}
 
 }  // namespace sph
