@@ -85,14 +85,15 @@ SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s,
 // kContactRadius dp adds kContactStiffness m (W(r) - W(kContactRadius dp)) to the wall's density:
 // nothing while the water keeps its spacing, a steep rise as it closes in. The radius sits under
 // dp because water at rest is compressed by up to g d / c0^2 = 1 % at the bed (c0 = 10 sqrt(g d)),
-// which brings its first row a little closer than dp: with the radius at dp the resting bed and
-// walls were always in contact, and the standing wave lost 2.7 % per period instead of 2.2 %
-// (ghost alone 1.9 %). It depends on positions only, so it stores no energy from one step to the
-// next: keeping the larger of the ghost's density and a dynamic boundary's integrated one instead
-// held the plates too, but its ratchet raised the standing wave's loss to 4.6 % per period, and a
-// relaxed version (a damper) to 8 %. Stiffness 1 let the surge through the far wall (0.53 s);
-// 4 holds everything to 2 s (tests/bench/NOTES_WAVES.md, 2026-12-20 (3) and (4)).
-constexpr float kContactStiffness = 4.f;
+// which brings its first row a little closer than dp: with the radius at dp (stiffness 4) the
+// resting bed and walls were always in contact, and the standing wave lost 2.7 % per period
+// (ghost alone 1.9 %). At 0.9 dp, stiffness 4 let one particle through a plate in the CTest;
+// 8 holds the plates to 2 s and the standing wave loses 1.8 %. It depends on positions only, so
+// it stores no energy from one step to the next: keeping the larger of the ghost's density and a
+// dynamic boundary's integrated one instead held the plates too, but its ratchet raised the
+// standing wave's loss to 4.6 % per period, and a relaxed version (a damper) to 8 %
+// (tests/bench/NOTES_WAVES.md, 2026-12-20 (3) and (4)).
+constexpr float kContactStiffness = 8.f;
 constexpr float kContactRadius = 0.9f;  // in dp
 
 SPH_HD float contactRadius2(const PhysicsParams<2>& p) {  // mass = rho0 dp^2
