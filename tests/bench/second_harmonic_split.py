@@ -72,14 +72,17 @@ def split(path, a):
     wavelength = 2 * math.pi / k1
 
     def loss_per_wavelength(values, xs):
-        return -100 * np.polyfit(xs, np.log(values), 1)[0] * wavelength
+        """'+L +- E %': the least-squares slope of ln values against x per wavelength, with its
+        standard error (gauges a metre apart see the same beat, so read E as a lower bound)."""
+        p, cov = np.polyfit(xs, np.log(values), 1, cov=True)
+        return f"{-100 * p[0] * wavelength:+.2f} +- {100 * math.sqrt(cov[0, 0]) * wavelength:.2f}"
 
     print(f"{path}: {len(x)} gauges x {x.min():g}-{x.max():g} m, {a.t0:g}-{a.t1:g} s; k1 {k1:.4f} 1/m")
     print(f"  second harmonic: bound {abs(s[0]):.4f} m, free {abs(s[1]):.4f} m (phase {math.degrees(np.angle(s[1])):.0f} deg, "
           f"wavenumber {kf:.3f} 1/m), rms residual {r / math.sqrt(len(x)):.4f} m; |a2| {abs(c2).min():.3f}-{abs(c2).max():.3f} m")
     print(f"  H {heights[ok].mean():.4f} m (min {heights[ok].min():.4f}, max {heights[ok].max():.4f}, std {heights[ok].std():.4f}), "
-          f"lost {loss_per_wavelength(heights[ok], x[ok]):+.2f} % per wavelength; 2 a1 {2 * abs(c1).mean():.4f} m, "
-          f"lost {loss_per_wavelength(2 * abs(c1), x):+.2f} % per wavelength")
+          f"lost {loss_per_wavelength(heights[ok], x[ok])} % per wavelength; 2 a1 {2 * abs(c1).mean():.4f} m, "
+          f"lost {loss_per_wavelength(2 * abs(c1), x)} % per wavelength")
 
 
 def main():
