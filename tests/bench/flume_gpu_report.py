@@ -2,7 +2,7 @@
 """Figures of the whole flume runs made on the GPU machine (issues 5 and 6).
 
     /usr/bin/python3 tests/bench/flume_gpu_report.py RUNS_DIR [--sphflume build/core/sphflume]
-                                                     [--out tests/bench/results/flume_gpu.md]
+                                                     [--out RUNS_DIR/flume_gpu.md]
 
 RUNS_DIR holds one folder per run, as tests/bench/flume_gpu_device.sh leaves them (summary.json,
 gauges.csv, log). Every number comes from the run's own files through `sphflume analyze`:
@@ -38,8 +38,11 @@ def parse():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs")
     p.add_argument("--sphflume", default=os.path.join(REPO, "build", "core", "sphflume"))
-    p.add_argument("--out", default=os.path.join(HERE, "results", "flume_gpu.md"))
-    return p.parse_args()
+    # Beside the runs by default: a committed table in results/ is replaced only when asked for.
+    p.add_argument("--out")
+    a = p.parse_args()
+    a.out = a.out or os.path.join(a.runs, "flume_gpu.md")
+    return a
 
 
 def load_runs(root):
