@@ -189,24 +189,31 @@ void Simulation::step(double target) {
 
 void Simulation::advanceTo(double target, const std::function<void(const Progress&)>& progress,
                            const std::function<void()>& afterStep) {
-  const auto start = std::chrono::steady_clock::now();
-  if (lastReport_ == std::chrono::steady_clock::time_point{}) lastReport_ = start;
-  auto addWall = [&] { wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  auto last = std::chrono::steady_clock::now();
+  if (lastReport_ == std::chrono::steady_clock::time_point{}) lastReport_ = last;
+  // wall_ grows after every step, before afterStep: a checkpoint written there (state()) holds
+  // the time spent so far, not the time before this call (a resumed run's speed was that of its
+  // last segment). What afterStep spends writing is not advancing and does not count.
+  auto addWall = [&] {
+    const auto now = std::chrono::steady_clock::now();
+    wall_ += std::chrono::duration<double>(now - last).count();
+    last = now;
+  };
   try {
     while (time_ < target - 1e-12) {
       step(target);
+      addWall();
       if (afterStep) afterStep();
-      const auto now = std::chrono::steady_clock::now();
-      if (progress && now - lastReport_ > std::chrono::seconds(1)) {
-        lastReport_ = now;
-        progress({time_, target, wall_ + std::chrono::duration<double>(now - start).count(), steps_});
+      if (progress && last - lastReport_ > std::chrono::seconds(1)) {
+        lastReport_ = last;
+        progress({time_, target, wall_, steps_});
       }
+      last = std::chrono::steady_clock::now();
     }
   } catch (...) {
     addWall();  // the time spent until the stop still counts
     throw;
   }
-  addWall();
 }
 
 void Simulation::setProfiling(bool on) {

@@ -105,6 +105,22 @@ TEST(Checkpoint, ResumedSimulationRepeatsTheUninterruptedOne) {
   EXPECT_TRUE(sameBits(ps.rho, ref.particles.rho));
 }
 
+// A checkpoint written between steps of one advanceTo (as `sphflume run --checkpoint-every`
+// writes them) holds the wall time spent until then: it held the time before the call (0), so a
+// run resumed from it reported the speed of its last segment alone (breakwater_B on the GPU,
+// 2.7e11 particle-steps/s after a resume, 2026-12-21).
+TEST(Checkpoint, MidRunCheckpointCarriesTheWallTimeSpentSoFar) {
+  const Scene sc = coarseDamBreak();
+  Simulation sim(sc, kOneThread);
+  double wallMidway = -1.0, wallAtMidwayStep = -1.0;
+  sim.advanceTo(sc.run.endTime, {}, [&] {
+    if (wallMidway < 0.0 && sim.time() > 0.043) wallMidway = checkpointOf(sim).state.wallSeconds, wallAtMidwayStep = sim.wallSeconds();
+  });
+  EXPECT_GT(wallMidway, 0.0);
+  EXPECT_EQ(wallMidway, wallAtMidwayStep);
+  EXPECT_LT(wallMidway, sim.wallSeconds());  // the steps after it add to the total
+}
+
 TEST(Checkpoint, SceneThatNoLongerMatchesIsNamed) {
   const Checkpoint c = uninterrupted(coarseDamBreak()).midway;
   try {

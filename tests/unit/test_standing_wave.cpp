@@ -63,12 +63,12 @@ TEST(StandingWave, NumericalLossFallsWithMoreNeighbours) {
 }
 
 // The flume scenes' scheme (mDBC walls, laminar nu 1e-6, h/dp 2) against the seed's (DBC, alpha
-// 0.01, h/dp 1.5), both at dp 0.02: measured 1.8 and 9.7 % per period (rates 0.0155 and 0.091
-// 1/s; 1.9 % before the mDBC contact term, 2.7 % with its first radius of dp, mdbc.hpp). The flume
-// scheme's loss is numerical (Lamb's part is 2e-5 1/s), so it must fall with dp, as it does from
-// 0.04 (0.0375 +- 0.005 1/s) to 0.02 (tests/bench/NOTES_WAVES.md): a loss that grew or stalled
-// as dp shrinks is the flume's old failure (issue 10). The one-third bound leaves room for twice
-// the measured rate.
+// 0.01, h/dp 1.5), both at dp 0.02: measured 2.3 and 9.7 % per period (rates 0.0202 and 0.091
+// 1/s; 1.9 % before the mDBC contact term, 1.8-2.8 % with its radius from 0.9 to 1 dp, mdbc.hpp).
+// The flume scheme's loss is numerical (Lamb's part is 2e-5 1/s), so it must fall with dp, as it
+// does from 0.04 (0.0315 +- 0.0036 1/s) to 0.02 (tests/bench/NOTES_WAVES.md): a loss that grew or
+// stalled as dp shrinks is the flume's old failure (issue 10). The one-third bound leaves room
+// for 1.5 times the measured rate.
 TEST(StandingWave, FlumeSchemeLosesUnderAThirdOfTheSeedsAndLessAtFinerDp) {
   const std::vector<std::string> flume = {"physics.viscosity=laminar", "physics.nu=1e-6", "physics.h_over_dp=2", "physics.boundary=mdbc"};
   auto at = [](std::vector<std::string> options, double dp) {

@@ -85,16 +85,19 @@ SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s,
 // kContactRadius dp adds kContactStiffness m (W(r) - W(kContactRadius dp)) to the wall's density:
 // nothing while the water keeps its spacing, a steep rise as it closes in. The radius sits under
 // dp because water at rest is compressed by up to g d / c0^2 = 1 % at the bed (c0 = 10 sqrt(g d)),
-// which brings its first row a little closer than dp: with the radius at dp (stiffness 4) the
-// resting bed and walls were always in contact, and the standing wave lost 2.7 % per period
-// (ghost alone 1.9 %). At 0.9 dp, stiffness 4 let one particle through a plate in the CTest;
-// 8 holds the plates to 2 s and the standing wave loses 1.8 %. It depends on positions only, so
-// it stores no energy from one step to the next: keeping the larger of the ghost's density and a
+// which brings its first row a little closer than dp: with the radius at dp the resting bed and
+// walls were always in contact, and the standing wave lost 2.7-2.8 % per period (stiffness 4 or
+// 8; ghost alone 1.9 %). At 0.9 dp (1.8 %) the term acts too late for a jet through a plate's
+// slots: stiffness 4 let one particle through a plate in the CTest, and with 8 breakwater_B at
+// dp 0.033 put one 1 dp into a plate at t = 20.05 s (stiffness 16 stopped it, but its wall density
+// passed 1500 kg/m^3). At 0.95 dp, stiffness 8, that run resumed from its checkpoint at 20 s
+// holds past the moment (to 20.08 s), the CTest's plates hold and the standing wave loses 2.2 % (NOTES_WAVES 2026-12-21). It depends on positions only, so it
+// stores no energy from one step to the next: keeping the larger of the ghost's density and a
 // dynamic boundary's integrated one instead held the plates too, but its ratchet raised the
 // standing wave's loss to 4.6 % per period, and a relaxed version (a damper) to 8 %
 // (tests/bench/NOTES_WAVES.md, 2026-12-20 (3) and (4)).
 constexpr float kContactStiffness = 8.f;
-constexpr float kContactRadius = 0.9f;  // in dp
+constexpr float kContactRadius = 0.95f;  // in dp: 5 % under it, several times the resting compression
 
 SPH_HD float contactRadius2(const PhysicsParams<2>& p) {  // mass = rho0 dp^2
   return kContactRadius * kContactRadius * p.mass / p.rho0;
