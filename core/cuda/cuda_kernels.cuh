@@ -372,8 +372,8 @@ __global__ void __launch_bounds__(kBlock) densityGradientKernel(int n, const K k
 
 // 4b./6b. mDBC (scenes with physics.boundary = mdbc only): each boundary particle's density
 // and P/rho^2, written into the state the next evaluation reads, from the fluid around its
-// ghost node and the fluid closer to it than dp (contact, mdbc.hpp). Types come from meta, so
-// no thread reads an entry another writes.
+// ghost node and the fluid closer to it than kContactRadius dp (contact, mdbc.hpp). Types come
+// from meta, so no thread reads an entry another writes.
 template <class K>
 __global__ void __launch_bounds__(kBlock) ghostDensityKernel(int n, const K kern, float support2, DeviceGrid grid, PhysicsParams<2> p,
                                                              const unsigned* __restrict__ cellStart, const float2* __restrict__ pos,

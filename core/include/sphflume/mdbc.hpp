@@ -91,11 +91,12 @@ SPH_HD float ghostBoundaryDensity(const PhysicsParams<2>& p, const GhostSums& s,
 // slots: stiffness 4 let one particle through a plate in the CTest, and with 8 breakwater_B at
 // dp 0.033 put one 1 dp into a plate at t = 20.05 s (stiffness 16 stopped it, but its wall density
 // passed 1500 kg/m^3). At 0.95 dp, stiffness 8, that run resumed from its checkpoint at 20 s
-// holds past the moment (to 20.08 s), the CTest's plates hold and the standing wave loses 2.2 % (NOTES_WAVES 2026-12-21). It depends on positions only, so it
-// stores no energy from one step to the next: keeping the larger of the ghost's density and a
-// dynamic boundary's integrated one instead held the plates too, but its ratchet raised the
-// standing wave's loss to 4.6 % per period, and a relaxed version (a damper) to 8 %
-// (tests/bench/NOTES_WAVES.md, 2026-12-20 (3) and (4)).
+// holds past the moment (to 20.08 s), the CTest's plates hold and the standing wave loses 2.2 %
+// (NOTES_WAVES 2026-12-21). It depends on positions only, so it stores no energy from one step
+// to the next: keeping the larger of the ghost's density and a dynamic boundary's integrated
+// one instead held the plates too, but its ratchet raised the standing wave's loss to 4.6 % per
+// period, and a relaxed version (a damper) to 8 % (tests/bench/NOTES_WAVES.md, 2026-12-20 (3)
+// and (4)).
 constexpr float kContactStiffness = 8.f;
 constexpr float kContactRadius = 0.95f;  // in dp: 5 % under it, several times the resting compression
 
