@@ -128,14 +128,19 @@ def first_harmonic_height(run, gauge, window, period):
     return 2 * harmonic_amplitudes(run, gauge, window, period, (1,))[0]
 
 
+def gauge_series(run, gauge, window):
+    """[(t, level)] of one gauge column of the run's gauges.csv, window[0] <= t < window[1]."""
+    import csv
+    with open(os.path.join(run["dir"], "gauges.csv")) as f:
+        rows = [(float(r["time"]), float(r[gauge])) for r in csv.DictReader(f)]
+    return [(t, z) for t, z in rows if window[0] <= t < window[1]]
+
+
 def harmonic_amplitudes(run, gauge, window, period, orders):
     """[a_n for n in orders], the amplitudes at n times the paddle frequency from one read of
     the gauge: the Fourier projection over the window's samples (exact for each harmonic when
     the window holds whole periods, as 21.6-29.6 s holds two of 4 s)."""
-    import csv
-    with open(os.path.join(run["dir"], "gauges.csv")) as f:
-        rows = [(float(r["time"]), float(r[gauge])) for r in csv.DictReader(f)]
-    rows = [(t, z) for t, z in rows if window[0] <= t < window[1]]
+    rows = gauge_series(run, gauge, window)
     amplitudes = []
     for n in orders:
         w = 2 * math.pi * n / period

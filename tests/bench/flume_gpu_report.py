@@ -28,7 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
-from convergence_report import first_harmonic_height, harmonic_amplitudes  # noqa: E402  (2 a1, the measure the study uses too)
+from convergence_report import first_harmonic_height, gauge_series, harmonic_amplitudes  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
@@ -210,24 +210,29 @@ def steady_train(a, run, wave, gauges, piston, cg, length):
         return ["", "Steady train: the window %.1f-%.1f s is past the run's end (run flume_long to %.0f s)." % (t0, t1, math.ceil(t1))]
     stats = analyze(a, run, t0, t1)["columns"]
     between = sorted((g for g in gauges if ends[0]["x"] <= g["x"] <= ends[-1]["x"]), key=lambda g: g["x"])
-    rows, h_fit, a_fit = [], {}, {}
+    rows, h_fit, a_fit, rms_fit = [], {}, {}, {}
     for g in between:
         h = stats[g["name"]]["mean_height"]
         a1, a2, a3 = harmonic_amplitudes(run, g["name"], (t0, t1), wave["period"], (1, 2, 3))
         h1 = 2 * a1
         x = (g["x"] - piston) / length
-        h_fit[g["name"]], a_fit[g["name"]] = (x, h), (x, h1)
-        rows.append("| %s | %.1f | %.3f (%+.1f %% of H) | %.3f | %.3f | %.3f |" % (
-            g["name"], g["x"], h, 100 * (h / wave["height"] - 1), h1, a2, a3))
+        levels = numpy.array([z for _, z in gauge_series(run, g["name"], (t0, t1))])
+        rms = levels.std()  # every harmonic's energy: a loss of it is dissipation, not a hand-over
+        h_fit[g["name"]], a_fit[g["name"]], rms_fit[g["name"]] = (x, h), (x, h1), (x, rms)
+        rows.append("| %s | %.1f | %.3f (%+.1f %% of H) | %.3f | %.3f | %.3f | %.4f |" % (
+            g["name"], g["x"], h, 100 * (h / wave["height"] - 1), h1, a2, a3, rms))
     four = [n for n in ("L1", "L2", "L3", "L4") if n in h_fit]
     h_all, a_all = loss_with_error(list(h_fit.values())), loss_with_error(list(a_fit.values()))
+    rms_all = loss_with_error(list(rms_fit.values()))
     return ["", "Steady train, every gauge over %.1f-%.1f s:" % (t0, t1), "",
-            "| gauge | x (m) | H, zero up-crossing (m) | first harmonic 2 a1 (m) | a2 (m) | a3 (m) |",
-            "|---|---|---|---|---|---|"] + rows + [
+            "| gauge | x (m) | H, zero up-crossing (m) | first harmonic 2 a1 (m) | a2 (m) | a3 (m) | surface rms (m) |",
+            "|---|---|---|---|---|---|---|"] + rows + [
             "", "Lost per wavelength over L1-L4 in the steady train: H %.2f %%, 2 a1 %.2f %%." % (
                 loss_per_wavelength([h_fit[n] for n in four]), loss_per_wavelength([a_fit[n] for n in four])),
-            "Over all %d gauges from L1 to L4 (slope and its standard error): H %.2f +- %.2f %%, 2 a1 %.2f +- %.2f %%." % (
-                len(rows), h_all[0], h_all[1], a_all[0], a_all[1])]
+            "Over all %d gauges from L1 to L4 (slope and its standard error): H %.2f +- %.2f %%, 2 a1 %.2f +- %.2f %%, "
+            "surface rms %.2f +- %.2f %% (the square root of the wave energy: what the rms loses is dissipated, what 2 a1 "
+            "loses beyond it went to other frequencies)." % (
+                len(rows), h_all[0], h_all[1], a_all[0], a_all[1], rms_all[0], rms_all[1])]
 
 
 def harmonics(a, runs):
