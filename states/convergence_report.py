@@ -251,7 +251,8 @@ def plot(table, path):
             if res["extrapolated"] is not None:
                 ax.errorbar([0.0], [res["extrapolated"]], yerr=[res["uncertainty"]], fmt="s", color=line.get_color(), capsize=4)
         ax.set_xlabel("dp (m)")
-        ax.set_xlim(left=-0.002)
+        coarsest = max(d for _, _, pts in series for d, _ in pts)
+        ax.set_xlim(-0.05 * coarsest, 1.1 * coarsest)  # dp = 0 and the coarsest run both inside the frame
         ax.set_title(key, fontsize=9)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)

@@ -85,34 +85,16 @@ void checkFits(const Scene& sc) {
   throw SceneError(s.str());
 }
 
-// The box each moving solid's bounds sweep (its motion sampled every 0.01 s over the first
-// 600 s, whatever the run's end time, so that a run extended by resuming it has the same walls).
-struct SweptBox {
-  Point2 lo, hi;
-};
-std::vector<SweptBox> sweptBoxes(const Scene& sc) {
-  std::vector<SweptBox> out;
-  for (size_t s = 0; s < sc.solids.size(); ++s) {
-    const Motion* m = sc.solids[s].motion.get();
-    if (!m) continue;
-    double dx0 = 0.0, dx1 = 0.0, dz0 = 0.0, dz1 = 0.0;
-    for (int k = 0; k <= 60000; ++k) {
-      const double t = 0.01 * k, dx = m->x(t), dz = m->z(t);
-      dx0 = std::min(dx0, dx), dx1 = std::max(dx1, dx), dz0 = std::min(dz0, dz), dz1 = std::max(dz1, dz);
-    }
-    const Point2 lo = sc.solids[s].shape.boundsMin(), hi = sc.solids[s].shape.boundsMax();
-    out.push_back({{lo[0] + dx0, lo[1] + dz0}, {hi[0] + dx1, hi[1] + dz1}});
-  }
-  return out;
-}
-
 // mDBC: each boundary particle's ghost node, its mirror image across the nearest point of the
 // solids' surfaces that faces water: of its own solid or of one it touches, so that where a
 // piston stands on the bed, the bed particles under its foot mirror across the corner into the
 // water instead of into the piston. A point faces water when its mirror image lies in the
 // domain and in no solid; a particle with no such point within reach (deep inside a solid, or
 // under a dry wall) keeps its own solid's nearest point. The surfaces lie dp/2 beyond the outer
-// particle layers.
+// particle layers. The bed under a piston's travel mirrors as placed with the piston at rest:
+// where the piston covers a ghost node it is dry (rho0), and the contact term (mdbc.hpp) holds
+// the gap under the piston's foot. Kept as dynamic boundaries instead, those walls let water
+// through the bed in front of the piston at h = 2.5 dp (flume_long, dp 0.2, t = 4.36 s).
 void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
   auto facesWater = [&](const Point2& g) {
     if (g[0] < sc.domainMin[0] || g[0] > sc.domainMax[0] || g[1] < sc.domainMin[1] || g[1] > sc.domainMax[1]) return false;
@@ -121,7 +103,6 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
     return true;
   };
   const double reach = 2.0 * sc.h();  // a surface farther than this is not the particle's wall
-  const std::vector<SweptBox> swept = sweptBoxes(sc);
   ps.ghost.assign(ps.size(), zeroVec<2>());
   std::vector<Point2> candidates;
   for (size_t n = 0; n < ps.size(); ++n) {
@@ -149,9 +130,7 @@ void placeGhostNodes(const Scene& sc, ParticleSet<2>& ps) {
       }
     }
     const Point2 g{2.0 * q[0] - p[0], 2.0 * q[1] - p[1]};
-    bool covered = false;  // by a moving solid at some time of the run: the particle stays dynamic (mdbc.hpp, hasGhost)
-    for (const SweptBox& b : swept) covered = covered || (g[0] > b.lo[0] && g[0] < b.hi[0] && g[1] > b.lo[1] && g[1] < b.hi[1]);
-    ps.ghost[n] = covered ? zeroVec<2>() : Vec<2>{{float(g[0] - p[0]), float(g[1] - p[1])}};
+    ps.ghost[n] = Vec<2>{{float(g[0] - p[0]), float(g[1] - p[1])}};
   }
 }
 

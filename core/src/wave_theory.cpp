@@ -35,9 +35,11 @@ double micheLimitHeight(const WaveParameters& w) { return 0.142 * std::tanh(wave
 double mccowanLimitHeight(const WaveParameters& w) { return 0.78 * w.depth; }
 
 PistonWave::PistonWave(const WaveParameters& w, double ramp, int ord)
-    : wave(w), rampTime(ramp), order(ord), second(ord >= 2 ? secondOrderPistonMotion(w) : SecondOrderMotion{}) {}
-
-double PistonWave::stroke() const { return wave.height / bieselHeightOverStroke(wavenumber(wave) * wave.depth); }
+    : wave(w),
+      rampTime(ramp),
+      order(ord),
+      second(ord >= 2 ? secondOrderPistonMotion(w) : SecondOrderMotion{}),
+      stroke_(w.height / bieselHeightOverStroke(wavenumber(w) * w.depth)) {}
 
 double PistonWave::secondOrderReach() const { return std::hypot(second.cos2, second.sin2); }
 

@@ -10,7 +10,7 @@ fail=0
 # A coarse wave flume (dp 0.3 m, 5 k particles): the piston is moving (its ramp has begun),
 # the absorber is on, and one CPU thread keeps the run about 7 s long on this machine. mDBC
 # walls with the laminar viscosity, so that the resumed run also restores the ghost nodes and
-# the dynamic bed under the piston's travel.
+# the piston's dynamic boundary.
 scene=(run "$scenes/flume_short.json" --set dp=0.3 --set "solids.1.box.min=[0.7,0]" --set run.end_time=1.5
        --set run.output_interval=0.3 --set physics.boundary=mdbc --set physics.viscosity=laminar --backend cpu --threads 1 --frames)
 same() {  # same DIR_A DIR_B WHAT: gauges.csv, particles.pvd and every frame equal byte for byte

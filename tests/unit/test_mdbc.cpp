@@ -103,9 +103,9 @@ TEST(ModifiedBoundary, TankSurfaces) {
 // Every boundary particle next to the water at t = 0 (a fluid particle among its 8 lattice
 // neighbours) mirrors into the water: its ghost node lies in no solid and within 0.75 dp of a
 // fluid particle (on a fluid particle where the wall lies on the lattice; the piston's face lies
-// off it at dp 0.15). Flat walls, corners and the plates of a breakwater; the piston and the bed
-// that it covers at some time of the run have no ghost node (they stay dynamic boundaries), and
-// the particles above the still water are left out, their ghost nodes are in air.
+// off it at dp 0.15). Flat walls, corners and the plates of a breakwater; the particles above
+// the still water are left out, their ghost nodes are in air. Every fixed particle has a ghost
+// node, the bed under the piston's travel too; the piston has none (a dynamic boundary).
 TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
   for (const char* name : {"flume_short", "breakwater_B_quick"}) {
     const Scene sc = readScene(std::string(SPHFLUME_SCENES) + "/" + name + ".json", {parseOverride("physics.boundary=mdbc")});
@@ -120,9 +120,11 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
       node[nodeOf(ps.pos[i])] = i;
       if (ps.type[i] == kParticleFluid) waterTop = std::max(waterTop, ps.pos[i][1]);
     }
-    long checked = 0, dynamic = 0;
+    long checked = 0;
     for (size_t i = 0; i < ps.size(); ++i) {
-      if (ps.type[i] == kParticleFluid) continue;
+      if (ps.type[i] != kParticleFixed) continue;
+      EXPECT_TRUE(hasGhost(ps.ghost[i])) << name << ": fixed particle " << i << " at (" << ps.pos[i][0] << ", " << ps.pos[i][1]
+                                         << ") has no ghost node";
       const auto [ix, iz] = nodeOf(ps.pos[i]);
       bool nextToWater = false;
       for (long dx = -1; dx <= 1; ++dx) {
@@ -133,11 +135,6 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
         }
       }
       if (!nextToWater || ps.pos[i][1] > waterTop) continue;  // above the water the ghost is in air
-      if (!hasGhost(ps.ghost[i])) {  // the bed where the piston travels stays a dynamic boundary
-        ++dynamic;
-        EXPECT_LT(ps.pos[i][0], 2.0f + 1.5f) << name << ": particle " << i << " is farther from the piston than its stroke";
-        continue;
-      }
       ++checked;
       const Vec<2> ghost = ps.pos[i] + ps.ghost[i];
       bool inSolid = false;
@@ -158,7 +155,6 @@ TEST(ModifiedBoundary, FirstLayerMirrorsIntoTheWater) {
           << " dp from the water";
     }
     EXPECT_GT(checked, 100) << name;
-    EXPECT_GT(dynamic, 0) << name << ": the bed under the piston's travel";
     // The piston is a dynamic boundary: none of its particles has a ghost node.
     long pistonParticles = 0;
     for (size_t i = 0; i < ps.size(); ++i) {

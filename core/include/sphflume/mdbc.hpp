@@ -40,10 +40,7 @@ SPH_HD bool ghostIsWet(const GhostSums& s) { return s.a[0][0] > kMinGhostShepard
 
 // A wall particle without a ghost node (offset zero) stays a dynamic boundary particle: its
 // density is its integrated continuity rate alone. generateParticles gives that to moving
-// solids (pistons) and to the walls whose ghost node a moving solid can cover (the bed under a
-// piston's travel): their ghost node is then inside the piston, dry, and the wall would let
-// the water through the gap between the piston's foot and the bed (flume_short, t = 6.55 s),
-// which a dynamic boundary's rising density resists.
+// solids (pistons), whose wave is kinematic anyway; every fixed wall has a ghost node.
 SPH_HD bool hasGhost(const Vec<2>& toGhost) { return toGhost[0] != 0.f || toGhost[1] != 0.f; }
 
 // Below this det(A) the neighbourhood is too one-sided for the gradient (a thin film, spray):

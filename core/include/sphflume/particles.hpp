@@ -19,8 +19,8 @@ struct ParticleSet {
   std::vector<uint16_t> part;  // index into partNames: which scene object a particle came from
   std::vector<std::string> partNames;
   // mDBC only (empty otherwise): from each boundary particle to its ghost node, the mirror
-  // image across its solid's wetted surface; zero for fluid particles and for the wall particles
-  // that stay dynamic boundary particles (mdbc.hpp, hasGhost).
+  // image across its solid's wetted surface; zero for fluid particles and for the moving solids'
+  // particles, which stay dynamic boundary particles (mdbc.hpp, hasGhost).
   std::vector<Vec<D>> ghost;
 
   size_t size() const { return pos.size(); }

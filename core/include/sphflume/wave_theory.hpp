@@ -49,9 +49,12 @@ struct PistonWave {
   int order;
   SecondOrderMotion second;  // zero for order 1
 
-  double stroke() const;  // S, m
+  double stroke() const { return stroke_; }  // S, m
   double secondOrderReach() const;  // the largest |2 omega part of X|, m (0 for order 1)
   double displacement(double t) const;
+
+ private:
+  double stroke_;  // from the dispersion relation, solved once: displacement() runs every step
 };
 
 }  // namespace sph
