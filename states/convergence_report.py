@@ -123,9 +123,9 @@ def paddle_period(scene):
 
 
 def first_harmonic_height(run, gauge, window, period):
-    """2 a1 at the paddle frequency (harmonic_amplitudes). One wave's zero up-crossing height
+    """2 a1 at the paddle frequency (series_harmonics). One wave's zero up-crossing height
     also moves with the harmonics that the plates shed."""
-    return 2 * harmonic_amplitudes(run, gauge, window, period, (1,))[0]
+    return 2 * series_harmonics(gauge_series(run, gauge, window), period, (1,))[0]
 
 
 def gauge_series(run, gauge, window):
@@ -136,11 +136,10 @@ def gauge_series(run, gauge, window):
     return [(t, z) for t, z in rows if window[0] <= t < window[1]]
 
 
-def harmonic_amplitudes(run, gauge, window, period, orders):
-    """[a_n for n in orders], the amplitudes at n times the paddle frequency from one read of
-    the gauge: the Fourier projection over the window's samples (exact for each harmonic when
-    the window holds whole periods, as 21.6-29.6 s holds two of 4 s)."""
-    rows = gauge_series(run, gauge, window)
+def series_harmonics(rows, period, orders):
+    """[a_n for n in orders], the amplitudes at n times the paddle frequency of the samples
+    [(t, level)]: the Fourier projection (exact for each harmonic when the samples span whole
+    periods, as 21.6-29.6 s spans two of 4 s)."""
     amplitudes = []
     for n in orders:
         w = 2 * math.pi * n / period

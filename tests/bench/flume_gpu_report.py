@@ -28,7 +28,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
-from convergence_report import first_harmonic_height, gauge_series, harmonic_amplitudes  # noqa: E402  (2 a1, the measure the study uses too)
+from convergence_report import first_harmonic_height, gauge_series, series_harmonics  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
@@ -213,11 +213,11 @@ def steady_train(a, run, wave, gauges, piston, cg, length):
     rows, h_fit, a_fit, rms_fit = [], {}, {}, {}
     for g in between:
         h = stats[g["name"]]["mean_height"]
-        a1, a2, a3 = harmonic_amplitudes(run, g["name"], (t0, t1), wave["period"], (1, 2, 3))
+        series = gauge_series(run, g["name"], (t0, t1))  # one read for the harmonics and the rms
+        a1, a2, a3 = series_harmonics(series, wave["period"], (1, 2, 3))
         h1 = 2 * a1
         x = (g["x"] - piston) / length
-        levels = numpy.array([z for _, z in gauge_series(run, g["name"], (t0, t1))])
-        rms = levels.std()  # every harmonic's energy: a loss of it is dissipation, not a hand-over
+        rms = numpy.std([z for _, z in series])  # every harmonic's energy: a loss of it is dissipation, not a hand-over
         h_fit[g["name"]], a_fit[g["name"]], rms_fit[g["name"]] = (x, h), (x, h1), (x, rms)
         rows.append("| %s | %.1f | %.3f (%+.1f %% of H) | %.3f | %.3f | %.3f | %.4f |" % (
             g["name"], g["x"], h, 100 * (h / wave["height"] - 1), h1, a2, a3, rms))
