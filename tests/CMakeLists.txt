@@ -22,6 +22,7 @@ add_executable(sphflume_unit_tests
   unit/test_checkpoint.cpp
   unit/test_plate_forces.cpp
   unit/test_riemann.cpp
+  unit/test_wall_pairs.cpp
   unit/test_positions.cpp)
 target_link_libraries(sphflume_unit_tests PRIVATE sphflume_core nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJECT_SOURCE_DIR}/states/scenes"
@@ -29,8 +30,8 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
 foreach(suite FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory WaveAnalysis WaveFlume Instability Gauges
-              PlatesDamBreak PlatesDamBreakFlumeScheme NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
-              StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure KernelCorrection CompensatedPositions)
+              PlatesDamBreak PlatesDamBreakFlumeScheme PlatesDamBreakKernelCorrection NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
+              StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure KernelCorrection WallPairs CompensatedPositions)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)
 endforeach()
 set_tests_properties(SceneFuzz PROPERTIES TIMEOUT 60)  # a hang in the reader fails, not stalls, CI

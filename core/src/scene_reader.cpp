@@ -433,18 +433,6 @@ void readDamping(FieldReader& r, Scene& sc) {
   }
 }
 
-// The kernel correction let water through thin plates: 6 particles crossed the 4 dp plates of
-// dam_break_plates at dp 0.005 (tests/bench/NOTES_WAVES.md 2026-12-22 (2)), which the plain
-// gradient holds. Until that is understood, a scene with plates cannot ask for it.
-void checkKernelCorrection(const Scene& sc) {
-  if (sc.physics.gradientCorrection == GradientCorrection::Off) return;
-  for (size_t i = 0; i < sc.solids.size(); ++i)
-    if (sc.solids[i].shape.kind == Shape::Kind::Plate)
-      throw SceneError("scene field 'physics.kernel_correction' is 'symmetric' but solids." + std::to_string(i) + " '" + sc.solids[i].name +
-                       "' is a plate: the correction lets water through thin plates (measured on dam_break_plates); "
-                       "use it only in scenes without plates, or set physics.kernel_correction to 'off'");
-}
-
 // Gauge and probe names are the columns of gauges.csv. The scene's own come first (listed
 // gauges and probes), then those its breakwaters add, named after the breakwater.
 void checkUniqueColumns(const Scene& sc, size_t listedGauges, size_t listedProbes) {
@@ -537,7 +525,6 @@ Scene buildScene(const json& root, const std::string& source) {
   readDamping(r, sc);
   checkUniqueColumns(sc, listedGauges, listedProbes);
   checkResolution(sc);
-  checkKernelCorrection(sc);
   return sc;
 }
 

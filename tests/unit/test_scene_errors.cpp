@@ -58,9 +58,6 @@ TEST(SceneErrors, BothSoundSpeedSettings) {
 TEST(SceneErrors, TankWallThinnerThanKernelSupport) {
   expectMessage({"solids.0.tank.thickness=0.02"}, "is thinner than the kernel support 2h");
 }
-TEST(SceneErrors, KernelCorrectionWithPlates) {
-  expectMessage({"physics.kernel_correction=symmetric"}, "is a plate: the correction lets water through thin plates");
-}
 TEST(SceneErrors, PlateTooThinForTheLattice) { expectMessage({"solids.1.plate.thickness=0.01"}, "is less than 2 dp"); }
 TEST(SceneErrors, MovingSolidThinnerThanSupport) { expectMessage({"solids.2.box.max=[0.02, 0.6]"}, "moves but is thinner than the kernel support"); }
 TEST(SceneErrors, BadMotionFormula) { expectMessage({"solids.2.motion.x=\"0.1*sin(omega*t)\""}, "is not a valid formula of t"); }

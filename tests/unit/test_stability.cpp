@@ -163,6 +163,22 @@ PlatesOutcome PlatesDamBreakFlumeScheme::outcome_{};
 TEST_F(PlatesDamBreakFlumeScheme, NoFluidParticleEverCrossesAPlate) { expectNoCrossing(outcome_); }
 TEST_F(PlatesDamBreakFlumeScheme, TheWaterGoesThroughTheGaps) { expectThroughTheGaps(outcome_); }
 
+// The same with the kernel gradient correction of flume_long. Before fluid-wall pairs ignored
+// the fluid particle's tension (physics.hpp, wallPairPressureTerm), splash particles at
+// rho 930-950 grazing a plate's underside were drawn into it: 6 crossed a plate.
+class PlatesDamBreakKernelCorrection : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    outcome_ = runPlatesDamBreak({"dp=0.005", "physics.h_over_dp=2", "physics.boundary=mdbc", "physics.viscosity=laminar",
+                                  "physics.nu=1e-6", "physics.kernel_correction=symmetric", "run.end_time=0.8"});
+  }
+  static PlatesOutcome outcome_;
+};
+PlatesOutcome PlatesDamBreakKernelCorrection::outcome_{};
+
+TEST_F(PlatesDamBreakKernelCorrection, NoFluidParticleEverCrossesAPlate) { expectNoCrossing(outcome_); }
+TEST_F(PlatesDamBreakKernelCorrection, TheWaterGoesThroughTheGaps) { expectThroughTheGaps(outcome_); }
+
 // ---------------------------------------------------------------------------------------
 // A wave at 92 % of Miche's breaking limit (H = 2.8 m, T = 4 s, d = 6 m) on two rows of
 // variant B's plates, at dp = 0.2 m (states/scenes/breakwater_near_breaking.json).

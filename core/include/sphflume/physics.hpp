@@ -247,6 +247,14 @@ SPH_HD float boundaryDensityRate(const PhysicsParams<D>& p, const Vec<D>& rij, f
   return p.mass * dot(vij, rij) * F;
 }
 
+// A wall must not pull water into itself either (clampBoundaryDensity): in a fluid-wall pair the
+// fluid particle's tension (P_i < 0: spray and jets at the free surface) counts as zero. A splash
+// particle at rho 930-950 grazing a plate's underside in dam_break_plates (dp 0.005) was drawn by
+// its tension towards the sixteen wall particles within 2h, which outweighed the contact push of
+// the one or two within 0.95 dp, and went into the plate (NOTES_WAVES 2026-12-22 (3)). Water
+// beside a wall below the surface is under positive pressure, where this changes nothing.
+SPH_HD float wallPairPressureTerm(float pTermI) { return pTermI > 0.f ? pTermI : 0.f; }
+
 // Everything neighbour j (within 2h, not both boundary) adds to particle i's rates: the one pair
 // body that both backends run, so the CPU and the GPU cannot drift apart. gradI and gradJ are
 // the renormalised density gradients (read only by DensityDiffusion::Renormalized), Li and Lj
@@ -259,7 +267,8 @@ SPH_HD void addPair(const PhysicsParams<D>& p, bool fluidI, bool fluidJ, const V
     out.drho += boundaryDensityRate(p, rij, F, vij);
     return;
   }
-  addFluidPair<D, V, G>(p, fluidJ, rij, r2, F, vij, rhoI, rhoJ, pTermI, pTermJ, Li, fluidJ ? Lj : Li, out);
+  addFluidPair<D, V, G>(p, fluidJ, rij, r2, F, vij, rhoI, rhoJ, fluidJ ? pTermI : wallPairPressureTerm(pTermI), pTermJ, Li,
+                        fluidJ ? Lj : Li, out);
   if (M != DensityDiffusion::Off && fluidJ) out.drho += densityDiffusion<D, M>(p, rij, r2, F, rhoI, rhoJ, gradI, gradJ);
 }
 
