@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs on the GPU machine after tests/bench/device_call.sh (issues 10 and 12), over gpu-carry/:
 #   TOTAL=540 bash tests/bench/device_study.sh      (as many calls as the budget allows)
-#   QUEUE="LABEL:SCENE:DP[:KEY=VALUE,...] ..." replaces the queue below (extra --set pairs, split at commas).
+#   QUEUE="LABEL:SCENE:DP[:KEY=VALUE,...] ..." replaces the queue below (extra --set pairs, split at
+#   commas; SCENE is a name in states/scenes or a path to a scene file).
 # A queue of whole runs with the flume scheme (mDBC, laminar nu 1e-6, the kernel gradient
 # correction; the scenes' piston), in order: the finest level of the study's ladder dp 0.033 /
 # 0.025 / 0.01875 (a constant ratio of 4/3; at h = 2 dp the 0.1 m plates need dp <= 0.033: the
@@ -33,7 +34,8 @@ for spec in $QUEUE; do
     timeout -s TERM $(( L - 30 )) $B/sphflume resume $d --backend cuda --checkpoint-every 5 --profile >> $d/log 2>&1
   else
     echo "### $label: run for $(( L - 30 )) s"; mkdir -p $d
-    timeout -s TERM $(( L - 30 )) $B/sphflume run /work/main/states/scenes/$scene.json --backend cuda --out $d \
+    file=$scene; [[ $scene == */* ]] || file=/work/main/states/scenes/$scene.json
+    timeout -s TERM $(( L - 30 )) $B/sphflume run $file --backend cuda --out $d \
       --set dp=$dp --set physics.boundary=mdbc --set physics.viscosity=laminar --set physics.nu=1e-6 \
       --set physics.kernel_correction=symmetric "${sets[@]}" --checkpoint-every 5 --profile > $d/log 2>&1
   fi

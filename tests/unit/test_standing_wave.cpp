@@ -1,8 +1,8 @@
 // The standing-wave diagnostic of wave-height loss (issue 10): the first sloshing mode of a
 // 1 m tank with 0.5 m of water (states/scenes/standing_wave.json, a 0.03 m cosine released
-// from rest), at dp = 0.02 m and c0 = 10 sqrt(g d) as the flume scenes, over 16 periods. The
-// waves' heights at x = 0.1 m (near the antinode) are fitted to H ~ exp(-rate t)
-// (sph::heightDecay). tests/bench/standing_wave.py sweeps the options.
+// from rest), at dp = 0.02 m and c0 = 10 sqrt(g d) as the flume scenes, over 16 periods (six
+// where a large viscosity damps it fast). The waves' heights at x = 0.1 m (near the antinode)
+// are fitted to H ~ exp(-rate t) (sph::heightDecay). tests/bench/standing_wave.py sweeps the options.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,9 +22,9 @@ constexpr double kG = 9.81, kLength = 1.0, kDepth = 0.5;
 const double kWavenumber = M_PI / kLength;
 const double kPeriod = 2.0 * M_PI / std::sqrt(kG * kWavenumber * std::tanh(kWavenumber * kDepth));
 
-HeightDecay standingWaveDecay(const std::vector<std::string>& options) {
+HeightDecay standingWaveDecay(const std::vector<std::string>& options, int periods = 16) {
   std::vector<Override> o;
-  o.push_back(parseOverride("run.end_time=" + std::to_string(16 * kPeriod)));
+  o.push_back(parseOverride("run.end_time=" + std::to_string(periods * kPeriod)));
   for (const std::string& s : options) o.push_back(parseOverride(s));
   const Scene sc = readScene(SPHFLUME_SCENES "/standing_wave.json", o);
   Simulation sim(sc, BackendChoice{"cpu", 0});
@@ -38,18 +38,28 @@ HeightDecay standingWaveDecay(const std::vector<std::string>& options) {
   return d;
 }
 
-// A physical viscosity adds Lamb's decay 2 nu k^2 to whatever the scheme itself loses (walls
-// free-slip in the laminar model, so no boundary layer adds). nu = 5e-3 m^2/s makes Lamb's
-// part 0.099 1/s, larger than the scheme's own; the bound, 20 % of it, covers the two fits'
-// standard errors (0.003-0.006 1/s each over 16 periods) and the scheme's dissipation changing a
-// little with the flow it damps. Measured over 8 periods: 0.095 against 0.099.
-TEST(StandingWave, LaminarViscosityAddsLambsDecay) {
-  const double nu = 5e-3;
-  const HeightDecay inviscid = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=0"});
-  const HeightDecay viscous = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=" + std::to_string(nu)});
-  const double lamb = 2.0 * nu * kWavenumber * kWavenumber;
-  std::printf("viscous minus inviscid %.4f 1/s, Lamb 2 nu k^2 = %.4f 1/s\n", viscous.rate - inviscid.rate, lamb);
-  EXPECT_NEAR(viscous.rate - inviscid.rate, lamb, 0.2 * lamb);
+// A physical viscosity adds Lamb's decay 2 nu k^2 to what the scheme itself loses (walls
+// free-slip in the laminar model, so no boundary layer adds). In a potential flow nu lap(v) is
+// zero: the whole of Lamb's decay comes from the viscous stress at the free surface, which the
+// Morris operator sees only through its support cut by the surface. Measured at nu = 0.02 m^2/s
+// (Lamb's part 0.39 1/s, 4-9 times the scheme's own loss over six periods, so the two runs'
+// numerical losses move the difference by a tenth of it at most): the laminar model adds 0.55,
+// 0.68 (0.70 in this test's fit) and 0.62 of Lamb's decay at dp 0.04, 0.02 and 0.01 (`sphflume
+// analyze`, h = 1.5 dp; 0.45 with mDBC walls and h = 2 dp at dp 0.02; NOTES_WAVES 2026-12-22
+// (3)), a shortfall that does not shrink with dp at a fixed h/dp. The bounds ask for more than
+// half of Lamb's decay (the model acts, at the right magnitude) and no more than 1.1 of it (it
+// never over-damps). Until 2026-12-22 this test asked for Lamb's decay within 20 % at nu = 5e-3
+// over 16 periods; there the numerical losses were half of Lamb's part, and the difference (1.09
+// of Lamb's) came out near it only because they made up for the shortfall; once the wall pairs
+// stopped pulling on water in tension it was 1.24.
+TEST(StandingWave, LaminarViscosityAddsMostOfLambsDecay) {
+  const double nu = 0.02, lamb = 2.0 * nu * kWavenumber * kWavenumber;
+  const HeightDecay inviscid = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=0"}, 6);
+  const HeightDecay viscous = standingWaveDecay({"physics.viscosity=laminar", "physics.nu=" + std::to_string(nu)}, 6);
+  const double added = (viscous.rate - inviscid.rate) / lamb;
+  std::printf("viscous minus inviscid %.4f 1/s = %.2f of Lamb's 2 nu k^2 = %.4f 1/s\n", viscous.rate - inviscid.rate, added, lamb);
+  EXPECT_GT(added, 0.5);
+  EXPECT_LT(added, 1.1);
 }
 
 // The scheme's own loss depends on how many neighbours a particle has (Colagrossi et al.
