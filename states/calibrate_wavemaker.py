@@ -35,7 +35,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from convergence_report import gauge_series  # noqa: E402
+from convergence_report import gauge_series, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -43,14 +43,6 @@ REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def fail(message, code=2):
     print("calibrate_wavemaker: " + message, file=sys.stderr)
     sys.exit(code)
-
-
-def wave_solid(scene):
-    """(index, wave object) of the scene's one wavemaker."""
-    found = [(i, s["motion"]["wave"]) for i, s in enumerate(scene.get("solids", [])) if "wave" in s.get("motion", {})]
-    if len(found) != 1:
-        fail("the scene needs exactly one solid with motion.wave (a piston wavemaker), it has %d" % len(found))
-    return found[0]
 
 
 def run_iteration(a, index, gain, folder):
@@ -172,7 +164,10 @@ def main():
         fail("no sphflume at %s (build it, or pass --sphflume)" % a.sphflume)
     with open(a.scene) as f:
         scene = json.load(f)
-    index, wave = wave_solid(scene)
+    try:
+        index, wave = wavemaker(scene)
+    except ValueError as e:
+        fail(str(e))
     names = [g["name"] for g in scene.get("gauges", [])]
     for g in a.gauge:
         if g not in names:

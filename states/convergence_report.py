@@ -146,8 +146,17 @@ def still_water_level(scene):
     return max(b["box"]["max"][1] for b in read_scene(scene)["fluid"])
 
 
+def wavemaker(spec):
+    """(index in solids, motion.wave) of the scene's one piston wavemaker; ValueError naming
+    the count when the scene has none or several."""
+    found = [(i, s["motion"]["wave"]) for i, s in enumerate(spec.get("solids", [])) if "wave" in s.get("motion", {})]
+    if len(found) != 1:
+        raise ValueError("the scene needs exactly one solid with motion.wave (a piston wavemaker), it has %d" % len(found))
+    return found[0]
+
+
 def paddle_period(scene):
-    return next(s["motion"]["wave"]["period"] for s in read_scene(scene)["solids"] if "wave" in s.get("motion", {}))
+    return wavemaker(read_scene(scene))[1]["period"]
 
 
 def first_harmonic_height(run, gauge, window, period):

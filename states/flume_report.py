@@ -28,7 +28,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
-from convergence_report import first_harmonic_height  # noqa: E402
+from convergence_report import first_harmonic_height, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 SCENES = os.path.join(HERE, "scenes")
@@ -58,11 +58,11 @@ def read_scene(scene):
 
 
 def piston_index(spec):
-    """The index in solids of the piston: the one solid with a motion."""
-    moving = [i for i, s in enumerate(spec["solids"]) if "motion" in s]
-    if len(moving) != 1:
-        sys.exit("flume_report: the scene %s has %d moving solids; the study needs one piston" % (spec["name"], len(moving)))
-    return moving[0]
+    """The index in solids of the piston, the scene's one wavemaker."""
+    try:
+        return wavemaker(spec)[0]
+    except ValueError as e:
+        sys.exit("flume_report: scene %s: %s" % (spec["name"], e))
 
 
 def still_water_level(spec):
@@ -207,7 +207,7 @@ def quick(a):
         out, wall = run_scene(a, scene, v)
         stats = analyze(a, out, scene, v)
         c, refl = stats["columns"], stats["reflection"]
-        period = spec["solids"][piston_index(spec)]["motion"]["wave"]["period"]
+        period = wavemaker(spec)[1]["period"]
         transmitted1 = first_harmonic_height({"dir": out}, "transmitted", a.window, period)
         kt = transmitted1 / refl["incident_height"]
         runup = c["runup_%s_row1" % v]["max"] - still
