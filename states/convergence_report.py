@@ -113,7 +113,12 @@ def find_runs(roots):
                 with open(os.path.join(d, "summary.json")) as f:
                     s = json.load(f)
                 if "scene" in s and "dp" in s:
-                    runs.append({"dir": d, "scene": s["scene"], "dp": float(s["dp"]), "end": float(s.get("sim_time", 0.0))})
+                    # The CLI names the scene; run_scene.py (and so flume_report.py) gives its file,
+                    # the --set pairs and the dp the run used, which place its face probes.
+                    scene = os.path.splitext(os.path.basename(s["scene"]))[0]
+                    overrides = s["overrides"] + ["dp=%g" % s["dp"]] if "overrides" in s else []
+                    runs.append({"dir": d, "scene": scene, "dp": float(s["dp"]), "end": float(s.get("sim_time", 0.0)),
+                                 "overrides": overrides})
     return runs
 
 
@@ -130,7 +135,8 @@ def plate_forces(sphflume, run, window):
     """{row: {"max": largest net force, "first_harmonic": its amplitude}} (N/m), or {} when the
     run's samples have no face probes (a scene without face_probe_spacing, an older run)."""
     try:
-        forces = analyze(sphflume, run, window, ["--scene", scene_path(run["scene"]), "--plate-forces"])["plate_forces"]
+        sets = sum((["--set", kv] for kv in run["overrides"]), [])
+        forces = analyze(sphflume, run, window, ["--scene", scene_path(run["scene"]), "--plate-forces"] + sets)["plate_forces"]
     except subprocess.CalledProcessError as e:
         print("convergence_report: %s: no plate forces (%s)" % (run["dir"], e.stderr.strip()), file=sys.stderr)
         return {}

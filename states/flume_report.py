@@ -6,9 +6,16 @@
 # velocity snapshots near the plates and pressure profiles on the plate faces, collected in
 # OUT/report.md.
 #
-#   /usr/bin/python3 states/flume_report.py [--dp 0.025] [--end-time 30] [--variants A B]
-#       [--backend auto|cpu|cuda] [--out out/flume] [--set key=value]...
+#   /usr/bin/python3 states/flume_report.py [--dp 0.025 [0.01875 ...]] [--end-time 30] [--variants A B]
+#       [--backend auto|cpu|cuda] [--out out/flume] [--set key=value]... [--rerun]
 #   /usr/bin/python3 states/flume_report.py --quick --variants B   # the README's main job
+#
+# With several --dp the study runs at each (OUT/dp<DP>/, each with its own report.md) and
+# OUT/report.md is the convergence study: Kt, Kt1, run-up and plate forces per dp with the
+# Richardson-extrapolated values, their uncertainties and whether the A/B difference survives
+# resolution (states/convergence_report.py's table and plot). A run already finished in OUT
+# with the same scene, dp, overrides and end time is reused, so a finer dp can be added to a
+# study without running the coarser ones again; --rerun runs everything again.
 #
 # --quick runs each variant in its compact 56 m flume (breakwater_<V>_quick.json, 22 s, at the
 # scene's dp: 0.0833 m for A, 0.125 m for B, three and four particles per gap) and takes
@@ -28,6 +35,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import convergence_report  # noqa: E402
 from convergence_report import first_harmonic_height, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
@@ -38,7 +46,7 @@ PAPER_MAX_TRANSMITTED = {"A": 0.65, "B": 0.95}  # m, Rosic et al. (2021), for H 
 
 def parse():
     p = argparse.ArgumentParser(description=__doc__)
-    p.add_argument("--dp", type=float, default=0.025)
+    p.add_argument("--dp", type=float, nargs="+", default=None, help="one dp (default 0.025), or several for the convergence study")
     p.add_argument("--end-time", type=float, default=30.0)
     p.add_argument("--window", type=float, nargs=2, default=None, metavar=("T0", "T1"),
                    help="time window of the wave statistics (default: the last 8 s, two periods)")
@@ -49,7 +57,14 @@ def parse():
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="override for every scene")
     p.add_argument("--sphflume", default=SPHFLUME)
     p.add_argument("--quick", action="store_true", help="each variant in its compact flume at the scene dp, one run each (the main job: --variants B)")
-    return p.parse_args()
+    p.add_argument("--rerun", action="store_true", help="run again the runs already finished in OUT")
+    a = p.parse_args()
+    if a.quick and a.dp:
+        p.error("--quick runs each scene at its own dp: it takes no --dp")
+    a.dp = a.dp or [0.025]
+    if any(dp <= 0 for dp in a.dp) or len(set(a.dp)) != len(a.dp):
+        p.error("--dp needs positive values, each once (got %s)" % " ".join("%g" % dp for dp in a.dp))
+    return a
 
 
 def read_scene(scene):
@@ -116,6 +131,27 @@ def run_scene(a, scene, variant):
     start = time.time()
     subprocess.run(cmd, check=True)
     return out, time.time() - start
+
+
+def finished_run(a, scene, variant):
+    """The summary of a run of this scene already finished in OUT with the same dp, overrides
+    and end time, or None."""
+    try:
+        with open(os.path.join(a.out, scene, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return None
+    same = (s.get("status") == "ok" and s.get("overrides") == scene_overrides(a, scene, variant)
+            and abs(s.get("dp", 0.0) - a.dp) <= 1e-9 * a.dp and s.get("sim_time", 0.0) >= a.end_time - 1e-9)
+    return s if same else None
+
+
+def run_or_reuse(a, scene, variant):
+    done = None if a.rerun else finished_run(a, scene, variant)
+    if done:
+        print("flume_report: reusing the finished run of %s in %s (--rerun runs it again)" % (scene, os.path.join(a.out, scene)), flush=True)
+        return os.path.join(a.out, scene), done["wall_s"]
+    return run_scene(a, scene, variant)
 
 
 def analyze(a, out, scene, variant):
@@ -239,16 +275,44 @@ def quick(a):
     print("flume_report: report in", os.path.join(a.out, "report.md"))
 
 
+def convergence(a, folders):
+    """OUT/report.md: the study's quantities against dp (convergence_report's table, verdict and
+    plot) over the runs of each dp's folder."""
+    table = convergence_report.measure(a, convergence_report.find_runs(folders))
+    text = convergence_report.report(a, table)
+    convergence_report.plot(table, os.path.join(a.out, "convergence.png"))
+    links = ["- dp = %s m: [report](%s/report.md)" % (os.path.basename(d)[2:], os.path.basename(d)) for d in folders]
+    with open(os.path.join(a.out, "report.md"), "w") as f:
+        f.write(text + "\n![Kt, run-up and plate forces against dp](convergence.png)\n\nEach dp's own report "
+                "(hydrographs, pressure profiles, velocity snapshots):\n\n" + "\n".join(links) + "\n")
+    print(text, end="")
+    print("flume_report: convergence study in", os.path.join(a.out, "report.md"))
+
+
 def main():
     a = parse()
     if a.quick:
         return quick(a)
     if a.window is None:
         a.window = [max(0.0, a.end_time - 8.0), a.end_time]
+    if len(a.dp) == 1:
+        a.dp = a.dp[0]
+        return study(a)
+    folders = []
+    for dp in sorted(a.dp, reverse=True):
+        at = argparse.Namespace(**vars(a))
+        at.dp, at.out = dp, os.path.join(a.out, "dp%g" % dp)
+        study(at)
+        folders.append(at.out)
+    convergence(a, folders)
+
+
+def study(a):
+    """The empty flume and the variants at one dp, in OUT/<scene>/, compared in OUT/report.md."""
     os.makedirs(a.out, exist_ok=True)
     results = {}
     for scene, variant in [("flume_empty", "")] + [("breakwater_" + v, v) for v in a.variants]:
-        out, wall = run_scene(a, scene, variant)
+        out, wall = run_or_reuse(a, scene, variant)
         stats = analyze(a, out, scene, variant)
         with open(os.path.join(out, "summary.json")) as f:
             summary = json.load(f)

@@ -306,6 +306,7 @@ def run(a):
             particles_pvd.append((t, name))
         frames = k + 1
         last = t
+        particles, spacing = d.GetNumberOfPoints(), d.GetFieldData().GetArray("ParticleSpacing").GetValue(0)
         surface.UpdatePipeline(t)
         name = "free_surface/free_surface_%04d.vtp" % k
         write_vtp(os.path.join(out, name), surface.GetClientSideObject().GetOutputDataObject(0))
@@ -329,9 +330,8 @@ def run(a):
                 # Near the structure, as the seed paper's figures: 6 m either side of its rows.
                 lo, hi = min(prof["x"]) - 6.0, max(prof["x"]) + 6.0
             fluid = [i for i in range(d.GetNumberOfPoints()) if typ.GetValue(i) == 0 and lo <= d.GetPoint(i)[0] <= hi]
-            dp = d.GetFieldData().GetArray("ParticleSpacing").GetValue(0)
             snapshots.append((t, [d.GetPoint(i)[0] for i in fluid], [d.GetPoint(i)[2] for i in fluid],
-                              [sum(c * c for c in vel.GetTuple3(i)) ** 0.5 for i in fluid], dp))
+                              [sum(c * c for c in vel.GetTuple3(i)) ** 0.5 for i in fluid], spacing))
         print("run_scene.py: t = %g s (%d/%d), %.1f s elapsed" % (t, k + 1, len(times), time.time() - started), flush=True)
     wall = time.time() - started
     write_pvd(os.path.join(out, "particles.pvd"), particles_pvd)
@@ -370,8 +370,12 @@ def run(a):
         SaveScreenshot(os.path.join(out, "render_%g.png" % last), view, ImageResolution=[1600, 600])
         files.append("render_%g.png" % last)
 
+    # dp, particles and sim_time as the CLI's summary names them, so that
+    # states/convergence_report.py reads these runs as it reads the CLI's.
     summary = {"scene": os.path.abspath(a.scene), "overrides": a.set, "backend": a.backend, "status": status,
-               "frames": frames, "last_time": last, "wall_s": wall, "files": files}
+               "frames": frames, "last_time": last, "sim_time": last, "wall_s": wall, "files": files}
+    if frames:
+        summary.update(dp=spacing, particles=particles)
     if stats:
         summary["wave_statistics"] = stats
     with open(os.path.join(out, "summary.json"), "w") as f:

@@ -42,6 +42,8 @@ add_test(NAME convergence_report COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 add_test(NAME calibrate_wavemaker COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_calibrate_wavemaker.py
                                           $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR})
 set_tests_properties(calibrate_wavemaker PROPERTIES TIMEOUT 900)  # two or three CPU runs of about 40 s
+add_test(NAME flume_report_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_flume_report_study.py
+                                         $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_checkpoint_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_resume.sh $<TARGET_FILE:sphflume> ${PROJECT_SOURCE_DIR}/states/scenes)
 
 add_subdirectory(bench)

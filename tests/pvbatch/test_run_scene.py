@@ -44,3 +44,8 @@ if a.cli:
     ours = open(os.path.join(out, "gauges.csv")).read().split()
     theirs = open(os.path.join(cli, "gauges.csv")).read().split()
     T.check(ours == theirs, "run_scene.py's gauges.csv equals the CLI's, digit for digit (%d lines)" % len(theirs))
+    theirs = json.load(open(os.path.join(cli, "summary.json")))
+    T.check(summary.get("particles") == theirs["particles"]
+            and all(T.close(summary.get(k, 0.0), theirs[k], rel=1e-6) for k in ("dp", "sim_time")),
+            "summary.json's dp, particles and sim_time are the CLI's (%s against %s), so convergence_report.py reads both"
+            % ([summary.get(k) for k in ("dp", "particles", "sim_time")], [theirs[k] for k in ("dp", "particles", "sim_time")]))

@@ -11,16 +11,12 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
+
 sphflume, source = sys.argv[1], sys.argv[2]
 script = os.path.join(source, "states", "calibrate_wavemaker.py")
 scene = os.path.join(source, "tests", "python", "scenes", "lab_flume.json")
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
 
 
 def calibrate(out, *extra):
@@ -66,5 +62,4 @@ with tempfile.TemporaryDirectory() as tmp:
                             "--out", os.path.join(tmp, "twice")], capture_output=True, text=True)
     check(twice.returncode == 2 and "names a gauge twice" in twice.stderr, "a gauge named twice is refused: " + twice.stderr.strip())
 
-print("%d failure(s)" % len(failures))
-sys.exit(1 if failures else 0)
+finish()

@@ -13,17 +13,12 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish  # noqa: E402
+
 sphflume, source = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(source, "states"))
 import convergence_report as C  # noqa: E402
-
-failures = []
-
-
-def check(ok, what):
-    print(("ok: " if ok else "FAIL: ") + what)
-    if not ok:
-        failures.append(what)
 
 
 # The functions alone.
@@ -99,4 +94,4 @@ with tempfile.TemporaryDirectory() as tmp:
     bad = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), os.path.join(tmp, "nope"), "--sphflume", sphflume],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "no such folder" in bad.stderr, "a missing folder: exit 2, named")
-sys.exit(1 if failures else 0)
+finish()
