@@ -122,9 +122,21 @@ def find_runs(roots):
     return runs
 
 
+class AnalysisError(Exception):
+    """`sphflume analyze` refused a record; the message is its own."""
+
+
+def sphflume_analyze(cmd):
+    """The JSON of one `sphflume analyze` command line; AnalysisError with its message if it fails."""
+    done = subprocess.run(cmd, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise AnalysisError("%s: %s" % (cmd[2], done.stderr.strip() or "exit %d" % done.returncode))
+    return json.loads(done.stdout)
+
+
 def analyze(sphflume, run, window, extra=()):
     cmd = [sphflume, "analyze", os.path.join(run["dir"], "gauges.csv"), "--from", "%g" % window[0], "--to", "%g" % window[1]] + list(extra)
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return sphflume_analyze(cmd)
 
 
 def scene_path(scene):
@@ -137,8 +149,8 @@ def plate_forces(sphflume, run, window):
     try:
         sets = sum((["--set", kv] for kv in run["overrides"]), [])
         forces = analyze(sphflume, run, window, ["--scene", scene_path(run["scene"]), "--plate-forces"] + sets)["plate_forces"]
-    except subprocess.CalledProcessError as e:
-        print("convergence_report: %s: no plate forces (%s)" % (run["dir"], e.stderr.strip()), file=sys.stderr)
+    except AnalysisError as e:
+        print("convergence_report: %s: no plate forces (%s)" % (run["dir"], e), file=sys.stderr)
         return {}
     return {row: {"max": f["net"]["max"], "first_harmonic": f["net"].get("first_harmonic")} for row, f in forces.items()}
 
@@ -315,7 +327,11 @@ def main():
     if missing:
         print("convergence_report: no such folder: %s" % ", ".join(missing), file=sys.stderr)
         return 2
-    table = measure(a, find_runs(a.runs))
+    try:
+        table = measure(a, find_runs(a.runs))
+    except AnalysisError as e:
+        print("convergence_report: the analysis failed: %s" % e, file=sys.stderr)
+        return 4
     if not table:
         print("convergence_report: no breakwater run with a flume_empty run at the same dp under %s" % " ".join(a.runs), file=sys.stderr)
         return 2

@@ -129,7 +129,9 @@ def run_scene(a, scene, variant):
         cmd += ["--set", s]
     print("flume_report: running", scene, "(dp %g m, %g s)" % (a.dp, a.end_time), flush=True)
     start = time.time()
-    subprocess.run(cmd, check=True)
+    code = subprocess.run(cmd).returncode
+    if code != 0:
+        sys.exit("flume_report: the run of %s stopped (run_scene.py exit %d, its reason above); what it wrote is in %s" % (scene, code, out))
     return out, time.time() - start
 
 
@@ -163,7 +165,7 @@ def analyze(a, out, scene, variant):
         cmd += ["--set", s]
     if variant:
         cmd.append("--plate-forces")
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return convergence_report.sphflume_analyze(cmd)
 
 
 def peak_forces(stats):
@@ -290,7 +292,13 @@ def convergence(a, folders):
 
 
 def main():
-    a = parse()
+    try:
+        return report(parse())
+    except convergence_report.AnalysisError as e:
+        sys.exit("flume_report: the analysis failed (the runs' files are kept): %s" % e)
+
+
+def report(a):
     if a.quick:
         return quick(a)
     if a.window is None:

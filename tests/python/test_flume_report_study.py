@@ -108,4 +108,11 @@ with tempfile.TemporaryDirectory() as tmp:
     calls.clear()
     report(["--dp", "0.025", "--out", os.path.join(tmp, "dp0.025"), "--rerun"])
     check(len(calls) == 3, "--rerun: the runs run again (%d runs)" % len(calls))
+    try:
+        report(["--dp", "0.033", "--end-time", "0.04", "--out", os.path.join(tmp, "short")])
+        stopped = ""
+    except SystemExit as e:
+        stopped = str(e.code)
+    check("the analysis failed" in stopped and "too few samples" in stopped,
+          "a window without waves: the analysis' own reason, no traceback (%s)" % stopped)
 finish()
