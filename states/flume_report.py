@@ -293,12 +293,12 @@ def convergence(a, folders):
 
 def main():
     try:
-        return report(parse())
+        return run_report(parse())
     except convergence_report.AnalysisError as e:
         sys.exit("flume_report: the analysis failed (the runs' files are kept): %s" % e)
 
 
-def report(a):
+def run_report(a):
     if a.quick:
         return quick(a)
     if a.window is None:
