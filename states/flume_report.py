@@ -188,18 +188,27 @@ def plots(a, results):
 
     # The gauges stand at the same places in every scene of the study; a breakwater scene
     # also knows the rows.
-    where = places(read_scene(next((s for s, r in results.items() if r["variant"]), next(iter(results)))))
+    spec = read_scene(next((s for s, r in results.items() if r["variant"]), next(iter(results))))
+    where, still = places(spec), still_water_level(spec)
     fig, axes = plt.subplots(2, 1, figsize=(11, 7), sharex=True)
     for name, r in results.items():
         g = r["gauges"]
         axes[0].plot(g["time"], g["input"], label=name)
-        axes[1].plot(g["time"], g["transmitted"], label=name)
+        line, = axes[1].plot(g["time"], g["transmitted"], label=name)
+        # The seed's Figures 4 and 5 give only the largest transmitted height: drawn as still
+        # water +- half of it, in the variant's colour.
+        paper = PAPER_MAX_TRANSMITTED.get(r["variant"])
+        if paper:
+            for level in (still - paper / 2, still + paper / 2):
+                axes[1].axhline(level, color=line.get_color(), ls="--", lw=0.9,
+                                label="the paper's largest transmitted H for %s, %.2f m (still water +- H/2)" % (r["variant"], paper)
+                                if level > still else None)
     axes[0].set_title("input hydrograph, " + where["input"])
     axes[1].set_title("output hydrograph, " + where["transmitted"])
     for ax in axes:
         ax.set_ylabel("water level (m above the bed)")
         ax.grid(True)
-        ax.legend()
+        ax.legend(fontsize=8, loc="lower left")  # the waves arrive late: the left is free
     axes[1].set_xlabel("t (s)")
     fig.tight_layout()
     fig.savefig(os.path.join(a.out, "hydrographs.png"), dpi=110)
