@@ -272,7 +272,7 @@ def quick(a):
                   "by the plates raise). Run-up: highest level 2h upstream of the upstream row, "
                   "above %g m. Peak net force: the largest horizontal force on each row of plates (upstream face less "
                   "downstream face, from the face probes; `sphflume analyze --plate-forces`). The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
-                  "--quick." % (where["mf"], where["transmitted"], still), "",
+                  "--quick; with several --dp it is the study converged in dp." % (where["mf"], where["transmitted"], still), "",
                   "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out),
                   ""]
         for t in (14, 16, 18):
