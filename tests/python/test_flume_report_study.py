@@ -8,7 +8,8 @@ H 1.5 m in the empty flume and H Kt(dp) behind the structure with Kt_A = 0.5 + 4
 Kt_B = 0.7 + 20 dp (second and first order), so the report must extrapolate Kt to 0.500 and
 0.700 through `sphflume analyze`, as test_convergence_report.py does for the CLI's runs. The
 rest is flume_report's own: the folders per dp, each dp's report, the overrides it hands the
-runs, and running nothing again that has finished."""
+runs, running nothing again that has finished, and the main job's --quick report (Kt = 2 a1 /
+H_I, the incident height from Mansard & Funke) on the same kind of records."""
 import json
 import math
 import os
@@ -45,10 +46,11 @@ def fake_run_scene(a, scene, variant):
     os.makedirs(out, exist_ok=True)
     k, w = wavenumber(), 2 * math.pi / PERIOD
     gauges = [(g["name"], g["x"]) for g in spec["gauges"]]
-    # Face probes every 0.1 m over the plates' 3-8 m on both rows and faces, pressure on row 1's
-    # upstream faces only.
-    probes = [("%s_row%d_%s_z%.3f" % (variant, row, side, 3.0 + 0.1 * n), row == 1 and side == "up")
-              for row in (1, 2) for side in ("up", "down") for n in range(51)] if variant else []
+    # Face probes at the scene's spacing over the plates' 3-8 m on both rows and faces, pressure
+    # on row 1's upstream faces only.
+    spacing = spec["breakwaters"][0]["face_probe_spacing"] if variant else 1.0
+    probes = [("%s_row%d_%s_z%.3f" % (variant, row, side, 3.0 + spacing * n), row == 1 and side == "up")
+              for row in (1, 2) for side in ("up", "down") for n in range(int(round(5.0 / spacing)) + 1)] if variant else []
     runup = ["runup_%s_row1" % variant] if variant else []
     with open(os.path.join(out, "gauges.csv"), "w") as f:
         f.write(",".join(["time"] + [n for n, _ in gauges] + runup + [n for n, _ in probes]) + "\n")
@@ -108,6 +110,13 @@ with tempfile.TemporaryDirectory() as tmp:
     calls.clear()
     report(["--dp", "0.025", "--out", os.path.join(tmp, "dp0.025"), "--rerun"])
     check(len(calls) == 3, "--rerun: the runs run again (%d runs)" % len(calls))
+    calls.clear()
+    report(["--quick", "--variants", "B", "--out", os.path.join(tmp, "quick")])
+    quick = open(os.path.join(tmp, "quick", "report.md")).read()
+    expected = "| 1.50 | 0.00 | 0.00 | %.2f | %.2f |" % (H * KT["B"](0.125), KT["B"](0.125))
+    check(calls == [("breakwater_B_quick", 0.125)] and expected in quick,
+          "--quick (the main job): one run at the scene's dp; Mansard & Funke find the whole 1.5 m incident "
+          "and Kt = 2 a1 / H_I (%s in the report)" % expected)
     try:
         report(["--dp", "0.033", "--end-time", "0.04", "--out", os.path.join(tmp, "short")])
         stopped = ""
