@@ -173,6 +173,17 @@ def wavemaker(spec):
     return found[0]
 
 
+def wavenumber(period, depth):
+    """k of linear dispersion, omega^2 = g k tanh(k d), by Newton's method from the deep-water k."""
+    omega = 2 * math.pi / period
+    k = omega * omega / 9.81
+    for _ in range(100):
+        f = 9.81 * k * math.tanh(k * depth) - omega * omega
+        df = 9.81 * math.tanh(k * depth) + 9.81 * k * depth / math.cosh(k * depth) ** 2
+        k -= f / df
+    return k
+
+
 def paddle_period(scene):
     return wavemaker(read_scene(scene))[1]["period"]
 

@@ -19,7 +19,6 @@ import argparse
 import json
 import math
 import os
-import subprocess
 import sys
 
 import numpy
@@ -28,7 +27,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 SCENES = os.path.join(REPO, "states", "scenes")
 sys.path.insert(0, os.path.join(REPO, "states"))
-from convergence_report import first_harmonic_height, gauge_series, series_harmonics  # noqa: E402  (2 a1, the measure the study uses too)
+from convergence_report import first_harmonic_height, gauge_series, series_harmonics, sphflume_analyze, wavenumber  # noqa: E402  (2 a1, the measure the study uses too)
 STILL_WATER = 6.0  # m, the depth of every flume scene
 STEADY_PERIODS = 3  # periods between the group front's passage at L4 and the steady-train window
 PAPER_MAX_TRANSMITTED = {"breakwater_A": 0.65, "breakwater_B": 0.95}  # m, Rosic et al. (2021)
@@ -64,17 +63,12 @@ def analyze(a, run, t0, t1, extra=()):
     cmd += list(extra)
     if extra:
         cmd += ["--scene", os.path.join(SCENES, run["scene"] + ".json")]
-    return json.loads(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)
+    return sphflume_analyze(cmd)
 
 
 def group_velocity(period, depth):
-    omega = 2 * math.pi / period
-    k = omega * omega / 9.81
-    for _ in range(100):  # Newton on omega^2 = g k tanh(k d)
-        f = 9.81 * k * math.tanh(k * depth) - omega * omega
-        df = 9.81 * math.tanh(k * depth) + 9.81 * k * depth / math.cosh(k * depth) ** 2
-        k -= f / df
-    c = omega / k
+    k = wavenumber(period, depth)
+    c = 2 * math.pi / period / k
     return c * 0.5 * (1 + 2 * k * depth / math.sinh(2 * k * depth)), 2 * math.pi / k
 
 

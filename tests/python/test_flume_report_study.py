@@ -22,20 +22,12 @@ from checks import check, finish  # noqa: E402
 sphflume, source = sys.argv[1], sys.argv[2]
 sys.path.insert(0, os.path.join(source, "states"))
 import flume_report as F  # noqa: E402
+from convergence_report import wavenumber  # noqa: E402
 
 
 KT = {"": lambda dp: 1.0, "A": lambda dp: 0.5 + 40 * dp * dp, "B": lambda dp: 0.7 + 20 * dp}
 PERIOD, DEPTH, H = 4.0, 6.0, 1.5
 calls = []
-
-
-def wavenumber():
-    """Linear dispersion w^2 = g k tanh(k d), by Newton's method."""
-    w, k = 2 * math.pi / PERIOD, 0.25
-    for _ in range(50):
-        f = 9.81 * k * math.tanh(k * DEPTH) - w * w
-        k -= f / (9.81 * (math.tanh(k * DEPTH) + k * DEPTH / math.cosh(k * DEPTH) ** 2))
-    return k
 
 
 def fake_run_scene(a, scene, variant):
@@ -44,7 +36,7 @@ def fake_run_scene(a, scene, variant):
     spec = F.read_scene(scene)
     out = os.path.join(a.out, scene)
     os.makedirs(out, exist_ok=True)
-    k, w = wavenumber(), 2 * math.pi / PERIOD
+    k, w = wavenumber(PERIOD, DEPTH), 2 * math.pi / PERIOD
     gauges = [(g["name"], g["x"]) for g in spec["gauges"]]
     # Face probes at the scene's spacing over the plates' 3-8 m on both rows and faces, pressure
     # on row 1's upstream faces only.
