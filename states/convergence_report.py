@@ -160,8 +160,9 @@ def read_scene(scene):
         return json.load(f)
 
 
-def still_water_level(scene):
-    return max(b["box"]["max"][1] for b in read_scene(scene)["fluid"])
+def still_water_level(spec):
+    """The top of the water at rest (m above the bed at z = 0) of a scene's fluid boxes."""
+    return max(b["box"]["max"][1] for b in spec["fluid"])
 
 
 def wavemaker(spec):
@@ -240,7 +241,7 @@ def measure(a, runs):
             runup = c.get("runup_%s_row1" % v, {}).get("max")
             table.setdefault(v, []).append({"dp": dp, "kt": c["transmitted"]["mean_height"] / h_empty,
                                             "kt1": first_harmonic_height(run, "transmitted", a.window, period) / h1_empty,
-                                            "runup": None if runup is None else runup - still_water_level(run["scene"]),
+                                            "runup": None if runup is None else runup - still_water_level(read_scene(run["scene"])),
                                             "forces": plate_forces(a.sphflume, run, a.window)})
     return table
 

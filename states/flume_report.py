@@ -36,7 +36,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import convergence_report  # noqa: E402
-from convergence_report import first_harmonic_height, wavemaker  # noqa: E402
+from convergence_report import first_harmonic_height, still_water_level, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 SCENES = os.path.join(HERE, "scenes")
@@ -78,11 +78,6 @@ def piston_index(spec):
         return wavemaker(spec)[0]
     except ValueError as e:
         sys.exit("flume_report: scene %s: %s" % (spec["name"], e))
-
-
-def still_water_level(spec):
-    """The top of the water at rest (m above the bed at z = 0)."""
-    return max(f["box"]["max"][1] for f in spec["fluid"])
 
 
 def gauge_x(spec, name):
