@@ -15,7 +15,9 @@ Runs are grouped by dp; at each dp Kt = H_t(breakwater) / H_t(flume_empty) at th
 the same ratio of the first harmonics (2 a1 at the paddle frequency), which the harmonics
 that one wave's height carries do not move. The plate forces are the net horizontal force on
 each row (N/m, upstream face less downstream face, from the face probes through `sphflume
-analyze --plate-forces`): its largest value over the window and its first harmonic's amplitude.
+analyze --plate-forces`): its largest value over the window, its significant peak F1/3 (the mean
+crest of the highest third of its zero up-crossing waves, which converges in dp where a single
+sample's largest value does not) and its first harmonic's amplitude.
 
 With three dp (f1 the finest, ratios r21 = dp2/dp1 and r32 = dp3/dp2) the observed order p
 solves Celik et al.'s (2008) equation, p = ln((f3 - f2) / (f2 - f1)) / ln r at a constant
@@ -144,15 +146,18 @@ def scene_path(scene):
 
 
 def plate_forces(sphflume, run, window):
-    """{row: {"max": largest net force, "first_harmonic": its amplitude}} (N/m), or {} when the
-    run's samples have no face probes (a scene without face_probe_spacing, an older run)."""
+    """{row: {"max": largest net force, "significant_peak": F1/3, "peak_waves": the whole waves
+    F1/3 is taken over, "first_harmonic": its amplitude}} (N/m), or {} when the run's samples
+    have no face probes (a scene without face_probe_spacing, an older run). F1/3 and the first
+    harmonic are None where the window holds too few waves for them."""
     try:
         sets = sum((["--set", kv] for kv in run["overrides"]), [])
         forces = analyze(sphflume, run, window, ["--scene", scene_path(run["scene"]), "--plate-forces"] + sets)["plate_forces"]
     except AnalysisError as e:
         print("convergence_report: %s: no plate forces (%s)" % (run["dir"], e), file=sys.stderr)
         return {}
-    return {row: {"max": f["net"]["max"], "first_harmonic": f["net"].get("first_harmonic")} for row, f in forces.items()}
+    return {row: {"max": f["net"]["max"], "significant_peak": f["net"].get("significant_peak"), "peak_waves": f["net"]["peak_waves"],
+                  "first_harmonic": f["net"].get("first_harmonic")} for row, f in forces.items()}
 
 
 def read_scene(scene):
@@ -248,12 +253,14 @@ def measure(a, runs):
 
 def quantities(rows):
     """[(name, panel, [(dp, value)])] of every quantity the rows carry: Kt, Kt1, run-up, and per
-    row of plates its peak net force and first-harmonic amplitude (kN/m). The panel is the plot's:
-    Kt beside Kt1, a row's force beside the other variant's same row."""
+    row of plates its peak net force, its significant peak F1/3 and its first-harmonic amplitude
+    (kN/m). The panel is the plot's: Kt beside Kt1, a row's force beside the other variant's same
+    row."""
     out = [("Kt", "Kt", [(r["dp"], r["kt"]) for r in rows]), ("Kt1", "Kt", [(r["dp"], r["kt1"]) for r in rows]),
            ("run-up (m)", "run-up (m)", [(r["dp"], r["runup"]) for r in rows if r["runup"] is not None])]
     for row in sorted({k for r in rows for k in r["forces"]}):
-        for key, label in (("max", "peak net force"), ("first_harmonic", "net force, 1st harmonic")):
+        for key, label in (("max", "peak net force"), ("significant_peak", "significant peak net force F1/3"),
+                           ("first_harmonic", "net force, 1st harmonic")):
             pts = [(r["dp"], r["forces"][row][key] / 1000.0) for r in rows if r["forces"].get(row, {}).get(key) is not None]
             out.append(("%s %s (kN/m)" % (row, label), "%s %s (kN/m)" % (row.rsplit("_", 1)[-1], label), pts))
     return [q for q in out if q[2]]
@@ -263,17 +270,28 @@ def fmt(x, spec="%.3f"):
     return "-" if x is None else spec % x
 
 
+def kn(newtons):
+    """A force per metre (N/m, or None) in kN/m to one decimal, '-' for none."""
+    return fmt(None if newtons is None else newtons / 1000.0, "%.1f")
+
+
 def report(a, table):
     lines = ["# Kt of the seed's study against dp", "",
              "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
              "Kt1 is the same ratio of the first harmonics (2 a1 at the paddle frequency). The plate forces are the net horizontal "
-             "force on each row (upstream face less downstream face, kN per metre of width): its peak over the window and the "
+             "force on each row (upstream face less downstream face, kN per metre of width): its peak over the window (one "
+             "sample), its significant peak F1/3 (the mean crest of the highest third of the force's zero up-crossing waves "
+             "about its mean over the window, none under three whole waves; the number of whole waves in brackets) and the "
              "amplitude of its first harmonic.", "",
-             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) | peak net force per row (kN/m) |", "|---|---|---|---|---|---|"]
+             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) | peak net force per row (kN/m) | F1/3 net force per row (kN/m) |",
+             "|---|---|---|---|---|---|---|"]
     for v, rows in sorted(table.items()):
         for r in sorted(rows, key=lambda r: -r["dp"]):
-            forces = ", ".join("%s %.1f" % (row, f["max"] / 1000.0) for row, f in sorted(r["forces"].items())) or "-"
-            lines.append("| %s | %g | %.3f | %.3f | %s | %s |" % (v, r["dp"], r["kt"], r["kt1"], fmt(r["runup"], "%.2f"), forces))
+            by_row = sorted(r["forces"].items())
+            forces = ", ".join("%s %s" % (row, kn(f["max"])) for row, f in by_row) or "-"
+            significant = ", ".join("%s %s (%d waves)" % (row, kn(f["significant_peak"]), f["peak_waves"]) for row, f in by_row) or "-"
+            lines.append("| %s | %g | %.3f | %.3f | %s | %s | %s |" % (v, r["dp"], r["kt"], r["kt1"], fmt(r["runup"], "%.2f"), forces,
+                                                                   significant))
     lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
     results = {}
     for v, rows in sorted(table.items()):

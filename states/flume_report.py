@@ -36,7 +36,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import convergence_report  # noqa: E402
-from convergence_report import first_harmonic_height, still_water_level, wavemaker  # noqa: E402
+from convergence_report import first_harmonic_height, kn, still_water_level, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 SCENES = os.path.join(HERE, "scenes")
@@ -164,9 +164,19 @@ def analyze(a, out, scene, variant):
 
 
 def peak_forces(stats):
-    """Each plate row's peak net horizontal force over the window, in words (kN/m)."""
+    """Each plate row's net horizontal force over the window in words (kN/m): its single largest
+    sample / its significant peak F1/3 ('-' under three whole waves)."""
     rows = stats.get("plate_forces", {})
-    return ", ".join("%s %.1f" % (row.split("_")[-1], f["net"]["max"] / 1000.0) for row, f in sorted(rows.items())) or "-"
+    return ", ".join("%s %s / %s" % (row.split("_")[-1], kn(f["net"]["max"]), kn(f["net"].get("significant_peak")))
+                     for row, f in sorted(rows.items())) or "-"
+
+
+# What peak_forces' figures are, for the tables' captions.
+PEAK_FORCES_CAPTION = ("Net force: the horizontal force on each row of plates (upstream face less downstream face, from the face "
+                       "probes; `sphflume analyze --plate-forces`), its largest sample over the window / its significant peak "
+                       "F1/3, the mean crest of the highest third of its zero up-crossing waves about its mean (the statistic "
+                       "of design loads, which one sample's spike does not move; '-' where the window holds fewer than three "
+                       "whole waves).")
 
 
 def columns(path):
@@ -255,7 +265,7 @@ def quick(a):
         runup = c["runup_%s_row1" % v]["max"] - still
         lines += ["# Variant %s, quick look (compact flume, dp = %g m, 22 s)" % (v, a.dp), "",
                   "| incident H_I (m) | reflected H_R (m) | Kr | transmitted 2 a1 (m) | Kt = 2 a1/H_I | transmitted H_t (m) "
-                  "| max transmitted H (m) | paper (m) | run-up H_P (m) | peak net force (kN/m) | wall s |",
+                  "| max transmitted H (m) | paper (m) | run-up H_P (m) | net force: peak / F1/3 (kN/m) | wall s |",
                   "|---|---|---|---|---|---|---|---|---|---|---|",
                   "| %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %s | %.0f |" % (
                       refl["incident_height"], refl["reflected_height"], refl["coefficient"], transmitted1, kt,
@@ -265,9 +275,9 @@ def quick(a):
                   "heights at gauges mf1-mf3 (%s) by Mansard & Funke; 2 a1: the first harmonic's height at %s, so that "
                   "Kt compares like with like (H_t there is the zero up-crossing mean height, which the harmonics shed "
                   "by the plates raise). Run-up: highest level 2h upstream of the upstream row, "
-                  "above %g m. Peak net force: the largest horizontal force on each row of plates (upstream face less "
-                  "downstream face, from the face probes; `sphflume analyze --plate-forces`). The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
-                  "--quick; with several --dp it is the study converged in dp." % (where["mf"], where["transmitted"], still), "",
+                  "above %g m. %s The full study (empty flume, A and B at the seed's dp) is `states/flume_report.py` without "
+                  "--quick; with several --dp it is the study converged in dp." % (where["mf"], where["transmitted"], still,
+                                                                                  PEAK_FORCES_CAPTION), "",
                   "Particles, free surface and plate pressures: `%s/` (particles.pvd opens in ParaView)." % os.path.relpath(out, a.out),
                   ""]
         for t in (14, 16, 18):
@@ -337,7 +347,7 @@ def study(a):
              "dp = %g m, %g s simulated, statistics over t = %g-%g s (zero up-crossing, mean crest-to-trough)."
              % (a.dp, a.end_time, a.window[0], a.window[1]), "",
              "| run | particles | backend | wall s | H at L1 (m) | H transmitted (m) | Kt | max transmitted H (m) | paper max (m) "
-             "| run-up H_P row 1 (m) | Kr in front | peak net force (kN/m) |",
+             "| run-up H_P row 1 (m) | Kr in front | net force: peak / F1/3 (kN/m) |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for scene, r in results.items():
         c = r["stats"]["columns"]
@@ -353,8 +363,7 @@ def study(a):
     lines += ["", "Kt = H_t / H_empty: the transmitted height divided by the height at the same gauge in the empty flume "
               "(same dp, same run), so numerical damping along the flume cancels. Run-up H_P: the highest water level 2h "
               "upstream of the upstream row, above still water (%g m). Kr: reflection coefficient from gauges mf1-mf3 "
-              "(%s; Mansard & Funke 1980). Peak net force: the largest horizontal force on each row of plates over the window "
-              "(upstream face less downstream face, from the face probes)." % (still, where["mf"]), "",
+              "(%s; Mansard & Funke 1980). %s" % (still, where["mf"], PEAK_FORCES_CAPTION), "",
               "![hydrographs](hydrographs.png)", ""]
     plots(a, results)
     for v in a.variants:

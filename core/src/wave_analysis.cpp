@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 
@@ -57,7 +58,7 @@ std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, co
   for (size_t i = 1; i < z.size(); ++i) {
     if (z[i - 1] < meanLevel && z[i] >= meanLevel) {
       const double crossing = tt[i - 1] + (tt[i] - tt[i - 1]) * (meanLevel - z[i - 1]) / (z[i] - z[i - 1]);
-      if (started) waves.push_back({start, crossing, hi - lo});
+      if (started) waves.push_back({start, crossing, hi - lo, hi});
       started = true;
       start = crossing;
       hi = -INFINITY, lo = INFINITY;
@@ -79,6 +80,23 @@ WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<do
   for (const IndividualWave& w : waves) sum += w.height, s.maxHeight = std::max(s.maxHeight, w.height);
   s.meanHeight = sum / double(waves.size());
   return s;
+}
+
+SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
+  double mean = 0.0;
+  int samples = 0;
+  const std::vector<IndividualWave> waves = zeroUpCrossingWaves(t, level, t0, t1, mean, samples);
+  SignificantPeak p;
+  p.waves = int(waves.size());
+  if (waves.size() < 3) return p;  // a third of fewer than three waves is no statistic
+  std::vector<double> crests;
+  for (const IndividualWave& w : waves) crests.push_back(w.crest);
+  const size_t highest = crests.size() / 3;
+  std::partial_sort(crests.begin(), crests.begin() + std::ptrdiff_t(highest), crests.end(), std::greater<double>());
+  double sum = 0.0;
+  for (size_t k = 0; k < highest; ++k) sum += crests[k];
+  p.value = sum / double(highest);
+  return p;
 }
 
 LogLinearFit logLinearFit(const std::vector<double>& x, const std::vector<double>& y) {

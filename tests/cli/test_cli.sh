@@ -43,7 +43,8 @@ head -1 "$tmp/r/gauges.csv" | grep -qx "time,column_level,front_level,bed_pressu
 # breakwater_B_quick's first row carries rho g times the depth integral over its wet plates,
 # 25 751 N/m (plates 3-3.5, 4-4.5, 5-5.5 m under 6 m of water), and both faces the same. The
 # lattice's rounding and the one-sided Shepard sums at the plate corners move the probes'
-# integral by +0.8 % at dp 0.125; 1.5 % bounds it.
+# integral by +0.8 % at dp 0.125; 1.5 % bounds it. A window of one instant holds no whole
+# wave, so there is no significant peak (F_1/3) and its wave count is 0.
 "$sphflume" run "$scenes/breakwater_B_quick.json" --threads 1 --set run.end_time=0.02 --out "$tmp/bw" >/dev/null 2>&1
 expect 0 '"B_row2"' -- "$sphflume" analyze "$tmp/bw/gauges.csv" --scene "$scenes/breakwater_B_quick.json" --plate-forces --to 0.001
 /usr/bin/python3 - "$tmp/out" <<'PY' || fail=1
@@ -51,7 +52,10 @@ import json, sys
 f = json.load(open(sys.argv[1]))["plate_forces"]["B_row1"]
 up, net = f["upstream"]["mean"], f["net"]["mean"]
 ok = abs(up / 25751.25 - 1) < 0.015 and abs(net) < 1e-3 * up
+no_peak = "significant_peak" not in f["net"] and f["net"]["peak_waves"] == 0
 print(("ok" if ok else "FAIL") + ": still water's upstream force %.0f N/m (hydrostatic 25751), net %.1f" % (up, net))
+print(("ok" if no_peak else "FAIL") + ": no significant peak without whole waves (%s)" % f["net"])
+ok = ok and no_peak
 sys.exit(0 if ok else 1)
 PY
 expect 2 "needs --scene" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --plate-forces

@@ -5,7 +5,9 @@ Kt_A(dp) = 0.5 + 40 dp^2 and Kt_B(dp) = 0.7 + 20 dp (second and first order) mus
 from synthetic gauge records (sine waves of those heights, through `sphflume analyze`) with
 the extrapolated 0.5 and 0.7 and orders 2 and 1; oscillating and two-level data must not be
 extrapolated. The plate forces come back the same way: a uniform pressure on A's first row's
-upstream faces that gives a peak net force of 30 + 4000 dp^2 kN/m must extrapolate to 30."""
+upstream faces whose net force, S (1 + c_k sin wt) over wave k, peaks at 30 + 4000 dp^2 kN/m in
+a wave the window cuts must extrapolate to 30; its six whole waves' significant peak F1/3 (the
+two highest crests, c = 0.45 and 0.40) to 28.5 and its first harmonic to 7."""
 import json
 import math
 import os
@@ -45,9 +47,15 @@ close = C.difference_survives({"finest": 0.60, "uncertainty": 0.05}, {"finest": 
 apart = C.difference_survives({"finest": 0.50, "uncertainty": 0.02}, {"finest": 0.70, "uncertainty": 0.03})
 check(close is False and apart is True, "a difference of 0.08 within uncertainties 0.05 + 0.05 does not survive; 0.20 against 0.05 does")
 
-# End to end, through sphflume analyze on synthetic records.
+# End to end, through sphflume analyze on synthetic records, over seven periods: 1.6-29.59 s
+# holds 1400 samples both for the report's Fourier projection (t < T1) and for sphflume's fit
+# (t <= T1), so both are exact, and the force's six whole waves 4-28 s give a third of two.
 kt = {"A": lambda dp: 0.5 + 40 * dp * dp, "B": lambda dp: 0.7 + 20 * dp}
-h_empty, period = 1.5, 4.0
+h_empty, period, window = 1.5, 4.0, ["1.6", "29.59"]
+# The force's relative amplitude c_k in the wave k of t in [4k, 4k + 4): the waves the window
+# cuts (k = 0 and 7) carry the single peak 1.5 S, and as one whole wave between them they keep
+# the first harmonic S mean(c_0..c_6) = 0.35 S exact. F1/3 = S (1 + (0.45 + 0.40) / 2).
+force_wave = [0.5, 0.2, 0.45, 0.3, 0.4, 0.25, 0.35, 0.5]
 with tempfile.TemporaryDirectory() as tmp:
     for dp in (0.05, 0.025, 0.0125):
         for scene, height in (("flume_empty", h_empty), ("breakwater_A", h_empty * kt["A"](dp)), ("breakwater_B", h_empty * kt["B"](dp))):
@@ -56,7 +64,7 @@ with tempfile.TemporaryDirectory() as tmp:
             with open(os.path.join(d, "summary.json"), "w") as f:
                 json.dump({"scene": scene, "dp": dp, "sim_time": 30.0, "status": "done"}, f)
             # Breakwater A's face probes every 0.1 m over 3-8 m (its ten plates 0.25 m tall, 2.5 m
-            # in all): on row 1's upstream faces P (1 + 0.5 sin wt), everywhere else 0.
+            # in all): on row 1's upstream faces P (1 + c_k sin wt), everywhere else 0.
             probes = [] if scene != "breakwater_A" else [
                 ("A_row%d_%s_z%.3f" % (row, side, 3.0 + 0.1 * k), row == 1 and side == "up")
                 for row in (1, 2) for side in ("up", "down") for k in range(51)]
@@ -68,11 +76,11 @@ with tempfile.TemporaryDirectory() as tmp:
                     t = 0.02 * k
                     wave = math.sin(2 * math.pi * t / period)
                     z = 6.0 + 0.5 * height * wave
-                    pressure = "%.6f" % (p0 * (1 + 0.5 * wave))
+                    pressure = "%.6f" % (p0 * (1 + force_wave[k // 200] * wave))  # 200 samples a period
                     f.write(",".join(["%.2f" % t, "%.6f" % z, "7.0", "7.2"] + [pressure if loaded else "0" for _, loaded in probes]) + "\n")
     out = os.path.join(tmp, "convergence.md")
-    p = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), tmp, "--sphflume", sphflume, "--out", out],
-                       capture_output=True, text=True)
+    p = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), tmp, "--sphflume", sphflume, "--out", out,
+                        "--window"] + window, capture_output=True, text=True)
     print(p.stdout[-3000:], p.stderr[-2000:])
     check(p.returncode == 0, "convergence_report.py exits 0")
     text = open(out).read() if os.path.exists(out) else ""
@@ -82,11 +90,16 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| 0.700 |" in b_kt and "| 1.00 |" in b_kt, "B: Kt extrapolated 0.700, order 1.00 (%s)" % b_kt)
     check("| 0.500 |" in a_kt1 and "| 2.00 |" in a_kt1, "A: the first harmonics' Kt1 the same for a pure sine (%s)" % a_kt1)
     check("survives resolution: it exceeds" in text, "the A/B difference (0.506 against 0.950) survives")
-    check("| A | 0.05 | 0.600 | 0.600 | 1.00 | A_row1 40.0, A_row2 0.0 |" in text,
-          "run-up of A is the record's 7.0 m less the still water's 6 m; row 1's peak net force 30 + 4000 dp^2 = 40 kN/m")
+    check("| A | 0.05 | 0.600 | 0.600 | 1.00 | A_row1 40.0, A_row2 0.0 | A_row1 38.0 (6 waves), A_row2 - (0 waves) |" in text,
+          "run-up of A is the record's 7.0 m less the still water's 6 m; row 1's peak net force 30 + 4000 dp^2 = 40 kN/m, "
+          "its F1/3 0.95 of that over six waves; row 2 has no force, so no waves and no F1/3")
     peak, harmonic = rows.get("A A_row1 peak net force (kN/m)", ""), rows.get("A A_row1 net force, 1st harmonic (kN/m)", "")
+    significant = rows.get("A A_row1 significant peak net force F1/3 (kN/m)", "")
     check("| 30.000 |" in peak and "| 2.00 |" in peak, "A row 1: peak net force extrapolated to 30 kN/m, order 2 (%s)" % peak)
-    check("| 10.000 |" in harmonic, "A row 1: the force's first harmonic, a third of its peak, extrapolated to 10 kN/m (%s)" % harmonic)
+    check("| 28.500 |" in significant and "| 2.00 |" in significant,
+          "A row 1: F1/3, 1.425 S = 0.95 of the peak, extrapolated to 28.5 kN/m, order 2 (%s)" % significant)
+    check("| 7.000 |" in harmonic, "A row 1: the force's first harmonic, 0.35 S, extrapolated to 7 kN/m (%s)" % harmonic)
+    check("A A_row2 significant peak net force F1/3 (kN/m)" not in rows, "A row 2: no F1/3 without waves, no row for it")
     check("B A_row1 peak net force (kN/m)" not in rows and "| B | 0.05 | 1.700 | 1.700 | 1.20 | - |" in text,
           "B's records have no face probes: no forces, the rest of its rows kept")
     png = os.path.join(tmp, "convergence.png")

@@ -88,6 +88,9 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| A | 0.025 | %.3f | %.3f | 1.00 | A_row1 7.5, A_row2 0.0 |" % (KT["A"](0.025), KT["A"](0.025)) in text
           and "| B | 0.025 | %.3f | %.3f | 1.00 | B_row1 7.5, B_row2 0.0 |" % (KT["B"](0.025), KT["B"](0.025)) in text,
           "run-up 1 m and the peak net force of row 1, 3 kPa over 2.5 m of plate = 7.5 kN/m, from the runs' face probes")
+    dp_report = open(os.path.join(tmp, "dp0.025", "report.md")).read()
+    check("| row1 7.5 / -, row2 0.0 / - |" in dp_report and "F1/3, the mean crest of the highest third" in dp_report,
+          "dp 0.025's own table: row 1's peak 7.5 kN/m beside its F1/3, none over 22-30 s (one whole wave), and the caption says what F1/3 is")
     check("Kt_A - Kt_B at the finest dp" in text and "survives resolution" in text, "the A/B verdict")
     check(os.path.getsize(os.path.join(tmp, "convergence.png")) > 10000, "the plot beside the report")
     check(all("dp%s/report.md" % dp in text for dp in ladder), "the report links each dp's report")

@@ -1,8 +1,10 @@
 // Wave theory and the wave analysis tools, against closed forms and synthetic records.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "sphflume/scene.hpp"
 #include "sphflume/stream_function.hpp"
@@ -193,6 +195,55 @@ TEST(WaveAnalysis, ZeroUpCrossingHeightsOfASine) {
   EXPECT_NEAR(s.maxHeight, 1.4, 2e-3);
   EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 1, 8.0, 36.0), 0.7, 1e-9);
   EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 2, 8.0, 36.0), 0.05, 1e-9);
+}
+
+// A force of period 4 s on a mean of 2.5 whose waves (up-crossing to up-crossing, t in
+// [4k, 4k + 4)) k = 0..8 have the amplitudes 1..9 out of order, and the waves k = -1 and 9
+// on either side amplitude 20. Sampled every 0.03 s over [-3, 39] s: the ends sit on the
+// crests of those outer waves, which no window inside [-3, 39] holds whole.
+constexpr double kForcePeriod = 4.0, kForceMean = 2.5, kForceDt = 0.03;
+void ninePeaks(std::vector<double>& t, std::vector<double>& f) {
+  const double amplitude[] = {3, 9, 1, 7, 5, 2, 8, 4, 6};
+  for (int i = 0; i <= 1400; ++i) {
+    const double x = -3.0 + kForceDt * i;
+    const int k = int(std::floor(x / kForcePeriod));
+    t.push_back(x);
+    f.push_back(kForceMean + (k >= 0 && k < 9 ? amplitude[k] : 20.0) * std::sin(2 * M_PI * x / kForcePeriod));
+  }
+}
+
+// A crest lies within dt/2 of a sample, so a wave's highest sample falls short of its
+// amplitude a by at most a (1 - cos(pi dt / T)): 2.8e-4 a at dt = 0.03 s, T = 4 s. The mean
+// of crests of amplitudes averaging A falls short by at most A times that.
+double crestShortfall(double meanAmplitude) { return meanAmplitude * (1 - std::cos(M_PI * kForceDt / kForcePeriod)); }
+
+TEST(WaveAnalysis, SignificantPeakIsTheMeanOfTheHighestThirdOfTheWavesCrests) {
+  std::vector<double> t, f;
+  ninePeaks(t, f);
+  const SignificantPeak p = significantPeak(t, f, -3.0, 39.0);
+  EXPECT_EQ(p.waves, 9);
+  EXPECT_NEAR(p.value, kForceMean + 8.0 - 0.5 * crestShortfall(8.0), 0.5 * crestShortfall(8.0) + 1e-12);  // mean(7, 8, 9)
+  // The window's largest samples, 22.5, are the crests of the two waves it cuts, which F_1/3 leaves out.
+  EXPECT_GT(*std::max_element(f.begin(), f.end()), kForceMean + 19.9);
+  // Three whole waves (amplitudes 9, 1, 7 over 4-16 s): the highest one alone.
+  const SignificantPeak three = significantPeak(t, f, 0.5, 17.0);
+  EXPECT_EQ(three.waves, 3);
+  EXPECT_NEAR(three.value, kForceMean + 9.0 - 0.5 * crestShortfall(9.0), 0.5 * crestShortfall(9.0) + 1e-12);
+}
+
+TEST(WaveAnalysis, SignificantPeakLeavesOutTheWavesTheWindowCuts) {
+  std::vector<double> t, f;
+  ninePeaks(t, f);
+  // From t = 2 s, half-way through the wave of amplitude 3: eight whole waves, of which the
+  // highest two (9 and 8) make the third.
+  const SignificantPeak p = significantPeak(t, f, 2.0, 39.0);
+  EXPECT_EQ(p.waves, 8);
+  EXPECT_NEAR(p.value, kForceMean + 8.5 - 0.5 * crestShortfall(8.5), 0.5 * crestShortfall(8.5) + 1e-12);
+  // Two whole waves (4-12 s) are too few for a third: none.
+  const SignificantPeak two = significantPeak(t, f, 0.5, 13.0);
+  EXPECT_EQ(two.waves, 2);
+  EXPECT_TRUE(std::isnan(two.value));
+  EXPECT_TRUE(std::isnan(significantPeak(t, f, 0.5, 3.0).value));  // no whole wave at all
 }
 
 TEST(WaveAnalysis, LogLinearFitOfAnExponential) {

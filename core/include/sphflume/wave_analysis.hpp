@@ -1,7 +1,8 @@
 #pragma once
-// Analysis of water-level time series: wave heights (zero up-crossing), harmonic amplitudes,
-// incident/reflected separation with three gauges (Mansard & Funke 1980), and the second
+// Analysis of water-level (and force) time series: wave heights and the significant peak (zero
+// up-crossing), harmonic amplitudes, incident/reflected separation with three gauges (Mansard & Funke 1980), and the second
 // harmonic split into its bound and free waves.
+#include <limits>
 #include <vector>
 
 namespace sph {
@@ -20,12 +21,23 @@ struct WaveStatistics {
 WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
 
 // One wave of a record, from a zero up-crossing of the window's mean level to the next
-// (crossing times interpolated between samples), and its crest-to-trough height.
+// (crossing times interpolated between samples), its crest-to-trough height and its crest
+// (highest sample).
 struct IndividualWave {
-  double start, end, height;
+  double start, end, height, crest;
 };
 std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
                                                 double t1, double& meanLevel, int& samples);
+
+// The statistical peak of a record (a force, say), which converges where its single largest
+// sample does not: the mean crest of the highest third of its whole waves (zero up-crossing of
+// the window's mean, as waveStatistics; floor(waves / 3) of them), the crest's analogue of H_1/3.
+// The window's partial waves at either end are left out.
+struct SignificantPeak {
+  double value = std::numeric_limits<double>::quiet_NaN();  // NaN: fewer than three whole waves in the window
+  int waves = 0;  // whole waves in the window, the highest third of which value averages
+};
+SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
 
 // Least squares of ln y = a + slope x (every y > 0): the slope and its standard error. An
 // exponential decay's rate, in time (heightDecay) or along a flume.
