@@ -6,7 +6,8 @@ difference survives resolution.
     /usr/bin/python3 states/convergence_report.py RUN_DIR... [--window 21.6 29.6]
                      [--sphflume build/core/sphflume] [--out out/convergence.md]
 
-The table goes to --out, the plot of every quantity against dp beside it (convergence.png).
+The table goes to --out, the plot of every quantity against dp beside it (convergence.png), and
+the transmitted level of every run over the window (transmitted.png).
 
 Each RUN_DIR is searched for finished runs (a summary.json beside a gauges.csv): the folders
 of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/flume_report.py.
@@ -231,33 +232,40 @@ def measure(a, runs):
         by_dp.setdefault(r["dp"], {})[r["scene"]] = r
     table = {}
     for dp, scenes in sorted(by_dp.items()):
+        # H_t and 2 a1 behind a breakwater stand alone; Kt and Kt1 also need the empty flume at this dp.
         empty = scenes.get("flume_empty")
         if empty is None:
-            print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed" % dp, file=sys.stderr)
-            continue
-        h_empty = analyze(a.sphflume, empty, a.window)["columns"]["transmitted"]["mean_height"]
-        period = paddle_period(empty["scene"])
-        h1_empty = first_harmonic_height(empty, "transmitted", a.window, period)
+            print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed, only H_t" % dp, file=sys.stderr)
+        else:
+            h_empty = analyze(a.sphflume, empty, a.window)["columns"]["transmitted"]["mean_height"]
+            h1_empty = first_harmonic_height(empty, "transmitted", a.window, paddle_period(empty["scene"]))
         for v in ("A", "B"):
             run = scenes.get("breakwater_" + v)
             if run is None:
                 continue
             c = analyze(a.sphflume, run, a.window)["columns"]
+            ht = c["transmitted"]["mean_height"]
+            ht1 = first_harmonic_height(run, "transmitted", a.window, paddle_period(run["scene"]))
             runup = c.get("runup_%s_row1" % v, {}).get("max")
-            table.setdefault(v, []).append({"dp": dp, "kt": c["transmitted"]["mean_height"] / h_empty,
-                                            "kt1": first_harmonic_height(run, "transmitted", a.window, period) / h1_empty,
+            table.setdefault(v, []).append({"dp": dp, "run": run, "empty": empty, "ht": ht, "ht1": ht1,
+                                            "kt": None if empty is None else ht / h_empty,
+                                            "kt1": None if empty is None else ht1 / h1_empty,
                                             "runup": None if runup is None else runup - still_water_level(read_scene(run["scene"])),
                                             "forces": plate_forces(a.sphflume, run, a.window)})
     return table
 
 
 def quantities(rows):
-    """[(name, panel, [(dp, value)])] of every quantity the rows carry: Kt, Kt1, run-up, and per
+    """[(name, panel, [(dp, value)])] of every quantity the rows carry: Kt, Kt1 (at the dp with an
+    empty flume), the transmitted H_t and 2 a1 behind the plates, run-up, and per
     row of plates its peak net force, its significant peak F1/3 and its first-harmonic amplitude
     (kN/m). The panel is the plot's: Kt beside Kt1, a row's force beside the other variant's same
     row."""
-    out = [("Kt", "Kt", [(r["dp"], r["kt"]) for r in rows]), ("Kt1", "Kt", [(r["dp"], r["kt1"]) for r in rows]),
-           ("run-up (m)", "run-up (m)", [(r["dp"], r["runup"]) for r in rows if r["runup"] is not None])]
+    def series(key):
+        return [(r["dp"], r[key]) for r in rows if r[key] is not None]
+    out = [("Kt", "Kt", series("kt")), ("Kt1", "Kt", series("kt1")),
+           ("H_t (m)", "H_t (m)", series("ht")), ("2 a1 transmitted (m)", "H_t (m)", series("ht1")),
+           ("run-up (m)", "run-up (m)", series("runup"))]
     for row in sorted({k for r in rows for k in r["forces"]}):
         for key, label in (("max", "peak net force"), ("significant_peak", "significant peak net force F1/3"),
                            ("first_harmonic", "net force, 1st harmonic")):
@@ -275,6 +283,16 @@ def kn(newtons):
     return fmt(None if newtons is None else newtons / 1000.0, "%.1f")
 
 
+def verdict(results, what, symbol, finest):
+    """One sentence: whether A and B's values of the quantity `what` differ beyond their
+    uncertainties at the finest dp that has it."""
+    a, b = results[("A", what)], results[("B", what)]
+    judged = {True: "survives resolution: it exceeds the two uncertainties together",
+              False: "does not survive resolution: it lies within the two uncertainties together",
+              None: "cannot be judged: one dp only"}[difference_survives(a, b)]
+    return "- %s_A - %s_B %s = %+.3f: the A/B difference %s." % (symbol, symbol, finest, a["finest"] - b["finest"], judged)
+
+
 def report(a, table):
     lines = ["# Kt of the seed's study against dp", "",
              "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
@@ -283,32 +301,33 @@ def report(a, table):
              "sample), its significant peak F1/3 (the mean crest of the highest third of the force's zero up-crossing waves "
              "about its mean over the window, none under three whole waves; the number of whole waves in brackets) and the "
              "amplitude of its first harmonic.", "",
-             "| variant | dp (m) | Kt | Kt1 | run-up H_P (m) | peak net force per row (kN/m) | F1/3 net force per row (kN/m) |",
-             "|---|---|---|---|---|---|---|"]
+             "H_t and 2 a1 are the transmitted zero up-crossing mean height and first harmonic behind the plates, which need "
+             "no empty flume: where a dp has none, its Kt and Kt1 are '-'.", "",
+             "| variant | dp (m) | Kt | Kt1 | H_t (m) | 2 a1 (m) | run-up H_P (m) | peak net force per row (kN/m) "
+             "| F1/3 net force per row (kN/m) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for v, rows in sorted(table.items()):
         for r in sorted(rows, key=lambda r: -r["dp"]):
             by_row = sorted(r["forces"].items())
             forces = ", ".join("%s %s" % (row, kn(f["max"])) for row, f in by_row) or "-"
             significant = ", ".join("%s %s (%d waves)" % (row, kn(f["significant_peak"]), f["peak_waves"]) for row, f in by_row) or "-"
-            lines.append("| %s | %g | %.3f | %.3f | %s | %s | %s |" % (v, r["dp"], r["kt"], r["kt1"], fmt(r["runup"], "%.2f"), forces,
-                                                                   significant))
+            lines.append("| %s | %g | %s | %s | %.3f | %.3f | %s | %s | %s |" % (
+                v, r["dp"], fmt(r["kt"]), fmt(r["kt1"]), r["ht"], r["ht1"], fmt(r["runup"], "%.2f"), forces, significant))
     lines += ["", "| variant | quantity | finest | extrapolated | observed order | uncertainty | how |", "|---|---|---|---|---|---|---|"]
     results = {}
     for v, rows in sorted(table.items()):
         for what, _, pts in quantities(rows):
             res = richardson(pts)
-            if what == "Kt":
-                results[v] = res
+            results[(v, what)] = res
             lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (v, what, fmt(res["finest"]), fmt(res["extrapolated"]), fmt(res["order"], "%.2f"),
                                                              fmt(res["uncertainty"]), res["note"]))
-    if "A" in results and "B" in results:
-        survives = difference_survives(results["A"], results["B"])
-        diff = results["A"]["finest"] - results["B"]["finest"]
-        verdict = {True: "survives resolution: it exceeds the two uncertainties together",
-                   False: "does not survive resolution: it lies within the two uncertainties together",
-                   None: "cannot be judged: one dp only"}[survives]
-        lines += ["", "Kt_A - Kt_B at the finest dp = %+.3f: the A/B difference %s (the seed: Kt_A about 0.43, "
-                  "Kt_B about 0.63 from its transmitted heights; both variants have porosity 0.5)." % (diff, verdict)]
+    judged = [verdict(results, what, symbol, finest) for what, symbol, finest in (
+        ("Kt", "Kt", "at the finest dp with an empty flume"), ("Kt1", "Kt1", "at the finest dp with an empty flume"),
+        ("H_t (m)", "H_t", "at the finest dp"), ("2 a1 transmitted (m)", "2a1", "at the finest dp"))
+        if ("A", what) in results and ("B", what) in results]
+    if judged:
+        lines += [""] + judged + ["", "The seed: Kt_A about 0.43, Kt_B about 0.63 from its transmitted heights; both variants "
+                                      "have porosity 0.5."]
     return "\n".join(lines) + "\n"
 
 
@@ -346,6 +365,32 @@ def plot(table, path):
     plt.close(fig)
 
 
+def plot_transmitted(table, window, path):
+    """transmitted.png: the level at the gauge 'transmitted' behind each variant at every dp (and
+    the empty flume's, dashed, at each dp that has one) over the window and 2 s either side, where
+    one sees which crests move H_t from one dp to the next."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    span = (window[0] - 2.0, window[1] + 2.0)
+    fig, axes = plt.subplots(len(table), 1, figsize=(10, 3.2 * len(table)), sharex=True, squeeze=False)
+    for ax, (v, rows) in zip(axes[:, 0], sorted(table.items())):
+        for r in sorted(rows, key=lambda r: -r["dp"]):
+            pts = gauge_series(r["run"], "transmitted", span)
+            line, = ax.plot([t for t, _ in pts], [z for _, z in pts], label="%s, dp %g: H_t %.3f m" % (v, r["dp"], r["ht"]))
+            if r["empty"] is not None:
+                pts = gauge_series(r["empty"], "transmitted", span)
+                ax.plot([t for t, _ in pts], [z for _, z in pts], "--", lw=0.8, color=line.get_color(), label="empty flume, dp %g" % r["dp"])
+        ax.axvspan(window[0], window[1], color="0.9", zorder=0)
+        ax.set_ylabel("level at 'transmitted' (m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, ncol=2)
+    axes[-1, 0].set_xlabel("t (s); shaded: the window")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", nargs="+", metavar="RUN_DIR")
@@ -363,7 +408,7 @@ def main():
         print("convergence_report: the analysis failed: %s" % e, file=sys.stderr)
         return 4
     if not table:
-        print("convergence_report: no breakwater run with a flume_empty run at the same dp under %s" % " ".join(a.runs), file=sys.stderr)
+        print("convergence_report: no finished breakwater run under %s" % " ".join(a.runs), file=sys.stderr)
         return 2
     text = report(a, table)
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
@@ -371,8 +416,10 @@ def main():
         f.write(text)
     png = os.path.splitext(a.out)[0] + ".png"
     plot(table, png)
+    levels = os.path.join(os.path.dirname(os.path.abspath(a.out)), "transmitted.png")
+    plot_transmitted(table, a.window, levels)
     print(text, end="")
-    print("convergence_report: written to", a.out, "and", png)
+    print("convergence_report: written to", a.out, "with", png, "and", levels)
     return 0
 
 

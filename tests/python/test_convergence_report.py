@@ -7,7 +7,9 @@ the extrapolated 0.5 and 0.7 and orders 2 and 1; oscillating and two-level data 
 extrapolated. The plate forces come back the same way: a uniform pressure on A's first row's
 upstream faces whose net force, S (1 + c_k sin wt) over wave k, peaks at 30 + 4000 dp^2 kN/m in
 a wave the window cuts must extrapolate to 30; its six whole waves' significant peak F1/3 (the
-two highest crests, c = 0.45 and 0.40) to 28.5 and its first harmonic to 7."""
+two highest crests, c = 0.45 and 0.40) to 28.5 and its first harmonic to 7. A finer dp without
+an empty flume adds its transmitted heights H_t = 1.5 Kt(dp), which extrapolate to 0.75 and 1.05,
+and leaves Kt to the three dp that have one."""
 import json
 import math
 import os
@@ -57,8 +59,9 @@ h_empty, period, window = 1.5, 4.0, ["1.6", "29.59"]
 # the first harmonic S mean(c_0..c_6) = 0.35 S exact. F1/3 = S (1 + (0.45 + 0.40) / 2).
 force_wave = [0.5, 0.2, 0.45, 0.3, 0.4, 0.25, 0.35, 0.5]
 with tempfile.TemporaryDirectory() as tmp:
-    for dp in (0.05, 0.025, 0.0125):
-        for scene, height in (("flume_empty", h_empty), ("breakwater_A", h_empty * kt["A"](dp)), ("breakwater_B", h_empty * kt["B"](dp))):
+    for dp in (0.05, 0.025, 0.0125, 0.00625):
+        scenes = [("breakwater_A", h_empty * kt["A"](dp)), ("breakwater_B", h_empty * kt["B"](dp))]
+        for scene, height in scenes + ([("flume_empty", h_empty)] if dp > 0.01 else []):
             d = os.path.join(tmp, "dp%g" % dp, scene)
             os.makedirs(d)
             with open(os.path.join(d, "summary.json"), "w") as f:
@@ -89,8 +92,15 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| 0.500 |" in a_kt and "| 2.00 |" in a_kt, "A: Kt extrapolated 0.500, order 2.00 (%s)" % a_kt)
     check("| 0.700 |" in b_kt and "| 1.00 |" in b_kt, "B: Kt extrapolated 0.700, order 1.00 (%s)" % b_kt)
     check("| 0.500 |" in a_kt1 and "| 2.00 |" in a_kt1, "A: the first harmonics' Kt1 the same for a pure sine (%s)" % a_kt1)
-    check("survives resolution: it exceeds" in text, "the A/B difference (0.506 against 0.950) survives")
-    check("| A | 0.05 | 0.600 | 0.600 | 1.00 | A_row1 40.0, A_row2 0.0 | A_row1 38.0 (6 waves), A_row2 - (0 waves) |" in text,
+    check("Kt_A - Kt_B at the finest dp with an empty flume = -0.444: the A/B difference survives resolution" in text,
+          "the A/B difference of Kt at dp 0.0125 (0.506 against 0.950) survives")
+    a_ht, b_ht = rows.get("A H_t (m)", ""), rows.get("B H_t (m)", "")
+    check("| A | 0.00625 | - | - | %.3f | %.3f |" % (1.5 * kt["A"](0.00625), 1.5 * kt["A"](0.00625)) in text
+          and "no flume_empty at dp 0.00625" in p.stderr, "dp 0.00625 without an empty flume: its H_t and 2 a1, no Kt, and a message")
+    check("| 0.750 |" in a_ht and "| 2.00 |" in a_ht and "| 1.050 |" in b_ht and "| 1.00 |" in b_ht,
+          "H_t from the finest three dp extrapolates to 1.5 x 0.5 and 1.5 x 0.7, orders 2 and 1 (%s; %s)" % (a_ht, b_ht))
+    check("H_t_A - H_t_B at the finest dp = -0.485: the A/B difference survives" in text, "the A/B verdict on H_t at dp 0.00625")
+    check("| A | 0.05 | 0.600 | 0.600 | 0.900 | 0.900 | 1.00 | A_row1 40.0, A_row2 0.0 | A_row1 38.0 (6 waves), A_row2 - (0 waves) |" in text,
           "run-up of A is the record's 7.0 m less the still water's 6 m; row 1's peak net force 30 + 4000 dp^2 = 40 kN/m, "
           "its F1/3 0.95 of that over six waves; row 2 has no force, so no waves and no F1/3")
     peak, harmonic = rows.get("A A_row1 peak net force (kN/m)", ""), rows.get("A A_row1 net force, 1st harmonic (kN/m)", "")
@@ -100,7 +110,7 @@ with tempfile.TemporaryDirectory() as tmp:
           "A row 1: F1/3, 1.425 S = 0.95 of the peak, extrapolated to 28.5 kN/m, order 2 (%s)" % significant)
     check("| 7.000 |" in harmonic, "A row 1: the force's first harmonic, 0.35 S, extrapolated to 7 kN/m (%s)" % harmonic)
     check("A A_row2 significant peak net force F1/3 (kN/m)" not in rows, "A row 2: no F1/3 without waves, no row for it")
-    check("B A_row1 peak net force (kN/m)" not in rows and "| B | 0.05 | 1.700 | 1.700 | 1.20 | - |" in text,
+    check("B A_row1 peak net force (kN/m)" not in rows and "| B | 0.05 | 1.700 | 1.700 | 2.550 | 2.550 | 1.20 | - |" in text,
           "B's records have no face probes: no forces, the rest of its rows kept")
     png = os.path.join(tmp, "convergence.png")
     check(os.path.getsize(png) > 10000 if os.path.exists(png) else False, "the plot beside the table (%s)" % png)

@@ -85,9 +85,10 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| 0.700 |" in b_kt and "| 1.00 |" in b_kt, "B: Kt = 0.7 + 20 dp extrapolates to 0.700 at order 1 (%s)" % b_kt)
     check("| A | 0.033 | %.3f |" % KT["A"](0.033) in text, "A's Kt at dp 0.033 in the table (%.3f)" % KT["A"](0.033))
     # 3000 Pa at its peak on row 1's upstream faces, 2.5 m of plate in each variant.
-    check("| A | 0.025 | %.3f | %.3f | 1.00 | A_row1 7.5, A_row2 0.0 |" % (KT["A"](0.025), KT["A"](0.025)) in text
-          and "| B | 0.025 | %.3f | %.3f | 1.00 | B_row1 7.5, B_row2 0.0 |" % (KT["B"](0.025), KT["B"](0.025)) in text,
-          "run-up 1 m and the peak net force of row 1, 3 kPa over 2.5 m of plate = 7.5 kN/m, from the runs' face probes")
+    check(all("| %s | 0.033 | %.3f | %.3f | %.3f | %.3f | 1.00 | %s_row1 7.5, %s_row2 0.0 |"
+              % (v, KT[v](0.033), KT[v](0.033), H * KT[v](0.033), H * KT[v](0.033), v, v) in text for v in "AB"),
+          "Kt, Kt1, the transmitted H_t and 2 a1 (H Kt), run-up 1 m and the peak net force of row 1, 3 kPa over 2.5 m of "
+          "plate = 7.5 kN/m, from the runs' face probes")
     dp_report = open(os.path.join(tmp, "dp0.025", "report.md")).read()
     check("| row1 7.5 / -, row2 0.0 / - |" in dp_report and "F1/3, the mean crest of the highest third" in dp_report,
           "dp 0.025's own table: row 1's peak 7.5 kN/m beside its F1/3, none over 22-30 s (one whole wave), and the caption says what F1/3 is")
