@@ -457,9 +457,9 @@ nlohmann::json secondHarmonic(const Args& a, const sph::Scene& sc, const sph::Sa
 // Whether a sample time lies in analyze's window (every time when --to is not after --from).
 bool inWindow(const Args& a, double t) { return a.to <= a.from || (t >= a.from && t <= a.to); }
 
-// The extremes, the mean, the significant peak (the mean crest of the highest third of the
-// whole waves: a single sample's max does not converge in dp) and (with a wavemaker) the first
-// harmonic's amplitude of a force series over the window.
+// The extremes, the mean and, with a wavemaker, the significant peak (the mean crest of the
+// highest third of the whole paddle periods: a single sample's max does not converge in dp) and
+// the first harmonic's amplitude of a force series over the window.
 nlohmann::json forceStatistics(const std::vector<double>& time, const std::vector<double>& force, const Args& a,
                                const sph::PistonWave* wave) {
   double lo = INFINITY, hi = -INFINITY, sum = 0.0, first = INFINITY, last = -INFINITY;
@@ -470,7 +470,9 @@ nlohmann::json forceStatistics(const std::vector<double>& time, const std::vecto
       first = std::min(first, time[i]), last = std::max(last, time[i]);
     }
   if (n == 0) throw std::invalid_argument("no samples between --from and --to");
-  const sph::SignificantPeak peak = sph::significantPeak(time, force, a.from, a.to);
+  // Without a wavemaker there is no period to delimit the waves: none, and no significant peak.
+  const sph::SignificantPeak peak =
+      wave ? sph::significantPeak(time, force, wave->wave.period, a.from, a.to) : sph::SignificantPeak{};
   nlohmann::json j = {{"max", hi}, {"min", lo}, {"mean", sum / n}, {"peak_waves", peak.waves}};
   if (std::isfinite(peak.value)) j["significant_peak"] = peak.value;  // none under three whole waves
   // A harmonic fit over less than one period is ill-posed: then none is given.

@@ -14,6 +14,13 @@ namespace {
 
 bool inWindow(double t, double t0, double t1) { return t1 <= t0 || (t >= t0 && t <= t1); }
 
+// The samples (tt, z) of a record in the window with a finite value.
+void windowSamples(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1, std::vector<double>& tt,
+                   std::vector<double>& z) {
+  for (size_t i = 0; i < t.size() && i < level.size(); ++i)
+    if (inWindow(t[i], t0, t1) && std::isfinite(level[i])) tt.push_back(t[i]), z.push_back(level[i]);
+}
+
 // Least-squares fit of c0 + sum_{m=1,2} (a_m cos m w t + b_m sin m w t); returns a_n + i b_n.
 std::complex<double> harmonicFit(const std::vector<double>& t, const std::vector<double>& level, double period, int n, double t0,
                                  double t1) {
@@ -44,8 +51,7 @@ std::complex<double> harmonicFit(const std::vector<double>& t, const std::vector
 std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
                                                 double t1, double& meanLevel, int& samples) {
   std::vector<double> tt, z;
-  for (size_t i = 0; i < t.size() && i < level.size(); ++i)
-    if (inWindow(t[i], t0, t1) && std::isfinite(level[i])) tt.push_back(t[i]), z.push_back(level[i]);
+  windowSamples(t, level, t0, t1, tt, z);
   samples = int(z.size());
   meanLevel = std::numeric_limits<double>::quiet_NaN();
   std::vector<IndividualWave> waves;
@@ -58,7 +64,7 @@ std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, co
   for (size_t i = 1; i < z.size(); ++i) {
     if (z[i - 1] < meanLevel && z[i] >= meanLevel) {
       const double crossing = tt[i - 1] + (tt[i] - tt[i - 1]) * (meanLevel - z[i - 1]) / (z[i] - z[i - 1]);
-      if (started) waves.push_back({start, crossing, hi - lo, hi});
+      if (started) waves.push_back({start, crossing, hi - lo});
       started = true;
       start = crossing;
       hi = -INFINITY, lo = INFINITY;
@@ -82,15 +88,25 @@ WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<do
   return s;
 }
 
-SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1) {
-  double mean = 0.0;
-  int samples = 0;
-  const std::vector<IndividualWave> waves = zeroUpCrossingWaves(t, level, t0, t1, mean, samples);
+SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double period, double t0,
+                                double t1) {
+  std::vector<double> tt, f;
+  windowSamples(t, level, t0, t1, tt, f);
   SignificantPeak p;
-  p.waves = int(waves.size());
-  if (waves.size() < 3) return p;  // a third of fewer than three waves is no statistic
-  std::vector<double> crests;
-  for (const IndividualWave& w : waves) crests.push_back(w.crest);
+  // Under one period the window holds no whole wave (and the fit would be ill-posed).
+  if (tt.empty() || tt.back() - tt.front() < period) return p;
+  // a1 cos wt + b1 sin wt = A cos(wt - phi), phi = arg(a1 + i b1), rises through its mean at
+  // wt - phi = -pi/2 (mod 2 pi): the first such instant in the window starts the first wave.
+  const double phase = std::arg(harmonicFit(t, level, period, 1, t0, t1));
+  const double base = (phase - 0.5 * M_PI) / (2.0 * M_PI) * period;
+  const double first = base + std::ceil((tt.front() - base) / period) * period;
+  p.waves = int(std::floor((tt.back() - first) / period));
+  if (p.waves < 3) return p;  // a third of fewer than three waves is no statistic
+  std::vector<double> crests(size_t(p.waves), -INFINITY);
+  for (size_t i = 0; i < tt.size(); ++i) {
+    const double k = std::floor((tt[i] - first) / period);
+    if (k >= 0 && k < p.waves) crests[size_t(k)] = std::max(crests[size_t(k)], f[i]);
+  }
   const size_t highest = crests.size() / 3;
   std::partial_sort(crests.begin(), crests.begin() + std::ptrdiff_t(highest), crests.end(), std::greater<double>());
   double sum = 0.0;

@@ -197,53 +197,77 @@ TEST(WaveAnalysis, ZeroUpCrossingHeightsOfASine) {
   EXPECT_NEAR(harmonicAmplitude(t, z, 4.0, 2, 8.0, 36.0), 0.05, 1e-9);
 }
 
-// A force of period 4 s on a mean of 2.5 whose waves (up-crossing to up-crossing, t in
-// [4k, 4k + 4)) k = 0..8 have the amplitudes 1..9 out of order, and the waves k = -1 and 9
-// on either side amplitude 20. Sampled every 0.03 s over [-3, 39] s: the ends sit on the
-// crests of those outer waves, which no window inside [-3, 39] holds whole.
-constexpr double kForcePeriod = 4.0, kForceMean = 2.5, kForceDt = 0.03;
+// A force of period 4 s on a mean of 2.5 whose periods t in [4k, 4k + 4) k = 0..8 carry the
+// amplitudes 1..9 out of order, and the periods k = -1 and 9 on either side amplitude 20, with
+// a fast oscillation of amplitude 0.3 and period 0.15 s riding on it all (the pressure ringing
+// of SPH plate forces). Sampled every 0.01 s over [-3, 39] s: the ends sit on the crests of the
+// outer waves, which no window inside [-3, 39] holds whole.
+constexpr double kForcePeriod = 4.0, kForceMean = 2.5, kForceDt = 0.01, kWiggle = 0.3, kWigglePeriod = 0.15;
 void ninePeaks(std::vector<double>& t, std::vector<double>& f) {
   const double amplitude[] = {3, 9, 1, 7, 5, 2, 8, 4, 6};
-  for (int i = 0; i <= 1400; ++i) {
+  for (int i = 0; i <= 4200; ++i) {
     const double x = -3.0 + kForceDt * i;
     const int k = int(std::floor(x / kForcePeriod));
     t.push_back(x);
-    f.push_back(kForceMean + (k >= 0 && k < 9 ? amplitude[k] : 20.0) * std::sin(2 * M_PI * x / kForcePeriod));
+    f.push_back(kForceMean + (k >= 0 && k < 9 ? amplitude[k] : 20.0) * std::sin(2 * M_PI * x / kForcePeriod) +
+                kWiggle * std::sin(2 * M_PI * x / kWigglePeriod));
   }
 }
 
-// A crest lies within dt/2 of a sample, so a wave's highest sample falls short of its
-// amplitude a by at most a (1 - cos(pi dt / T)): 2.8e-4 a at dt = 0.03 s, T = 4 s. The mean
-// of crests of amplitudes averaging A falls short by at most A times that.
-double crestShortfall(double meanAmplitude) { return meanAmplitude * (1 - std::cos(M_PI * kForceDt / kForcePeriod)); }
-
-TEST(WaveAnalysis, SignificantPeakIsTheMeanOfTheHighestThirdOfTheWavesCrests) {
-  std::vector<double> t, f;
-  ninePeaks(t, f);
-  const SignificantPeak p = significantPeak(t, f, -3.0, 39.0);
-  EXPECT_EQ(p.waves, 9);
-  EXPECT_NEAR(p.value, kForceMean + 8.0 - 0.5 * crestShortfall(8.0), 0.5 * crestShortfall(8.0) + 1e-12);  // mean(7, 8, 9)
-  // The window's largest samples, 22.5, are the crests of the two waves it cuts, which F_1/3 leaves out.
-  EXPECT_GT(*std::max_element(f.begin(), f.end()), kForceMean + 19.9);
-  // Three whole waves (amplitudes 9, 1, 7 over 4-16 s): the highest one alone.
-  const SignificantPeak three = significantPeak(t, f, 0.5, 17.0);
-  EXPECT_EQ(three.waves, 3);
-  EXPECT_NEAR(three.value, kForceMean + 9.0 - 0.5 * crestShortfall(9.0), 0.5 * crestShortfall(9.0) + 1e-12);
+// Bounds on the mean crest of waves whose amplitudes average A. The fitted sinusoid's
+// up-crossings lie within 0.03 s of t = 4k in the windows below, so each period holds its own
+// slow crest, and the few samples of a neighbour it takes in sit near that one's zero. A
+// period's largest sample is then at most A + 0.3. The wiggle peaks (+0.3) every 0.15 s, so
+// one of its peaks lies within 0.075 s of the slow crest, and the sample within dt/2 of that
+// peak holds at least A cos(2 pi (0.075 + dt/2) / T) + 0.3 cos(2 pi (dt/2) / 0.15), linear in
+// A: at dt = 0.01 s, A - 0.0079 A + 0.3 - 0.0066. So F_1/3 lies in [A + 0.3 - 0.0079 A -
+// 0.0066, A + 0.3], a band of 0.07 at A = 8, well inside the gap of 1 between the ranks.
+double crestLow(double meanAmplitude) {
+  return meanAmplitude * std::cos(2 * M_PI * (0.5 * kWigglePeriod + 0.5 * kForceDt) / kForcePeriod) +
+         kWiggle * std::cos(M_PI * kForceDt / kWigglePeriod);
+}
+void expectCrest(const SignificantPeak& p, double meanAmplitude) {
+  EXPECT_GE(p.value, kForceMean + crestLow(meanAmplitude)) << "mean amplitude " << meanAmplitude;
+  EXPECT_LE(p.value, kForceMean + meanAmplitude + kWiggle) << "mean amplitude " << meanAmplitude;
 }
 
-TEST(WaveAnalysis, SignificantPeakLeavesOutTheWavesTheWindowCuts) {
+TEST(WaveAnalysis, SignificantPeakIsTheMeanOfTheHighestThirdOfThePaddlePeriodsCrests) {
   std::vector<double> t, f;
   ninePeaks(t, f);
-  // From t = 2 s, half-way through the wave of amplitude 3: eight whole waves, of which the
-  // highest two (9 and 8) make the third.
-  const SignificantPeak p = significantPeak(t, f, 2.0, 39.0);
+  const SignificantPeak p = significantPeak(t, f, kForcePeriod, -3.0, 39.0);
+  EXPECT_EQ(p.waves, 9);  // one a paddle period, however often the wiggle crosses the mean
+  expectCrest(p, 8.0);    // mean(7, 8, 9)
+  // The raw force's own zero up-crossings, which the ringing multiplies where the slow wave is
+  // low, make twice as many waves (18): averaging the highest third of those, six crests, gave
+  // about 6.5 + 0.3 over the mean instead of 8 + 0.3.
+  EXPECT_GE(waveStatistics(t, f, -3.0, 39.0).waves, 2 * 9);
+  // The window's largest samples, 22.5 and more, are the crests of the two waves it cuts, which F_1/3 leaves out.
+  EXPECT_GT(*std::max_element(f.begin(), f.end()), kForceMean + 19.9);
+  // Three whole periods (amplitudes 9, 1, 7 over 4-16 s): the highest one alone.
+  const SignificantPeak three = significantPeak(t, f, kForcePeriod, 0.5, 17.0);
+  EXPECT_EQ(three.waves, 3);
+  expectCrest(three, 9.0);
+}
+
+TEST(WaveAnalysis, SignificantPeakLeavesOutThePeriodsTheWindowCuts) {
+  std::vector<double> t, f;
+  ninePeaks(t, f);
+  // From t = 2 s, half-way through the period of amplitude 3, to 39 s, a quarter into the
+  // outer one of 20: eight whole periods, of which the highest two (9 and 8) make the third.
+  const SignificantPeak p = significantPeak(t, f, kForcePeriod, 2.0, 39.0);
   EXPECT_EQ(p.waves, 8);
-  EXPECT_NEAR(p.value, kForceMean + 8.5 - 0.5 * crestShortfall(8.5), 0.5 * crestShortfall(8.5) + 1e-12);
-  // Two whole waves (4-12 s) are too few for a third: none.
-  const SignificantPeak two = significantPeak(t, f, 0.5, 13.0);
-  EXPECT_EQ(two.waves, 2);
+  expectCrest(p, 8.5);
+  // A window two periods long (8 s, as analyze's 21.6-29.6 s on the flume) holds fewer than
+  // three whole periods: none. Off the crossings it holds one (4-8 s), on them at most two.
+  const SignificantPeak two = significantPeak(t, f, kForcePeriod, 2.0, 10.0);
+  EXPECT_EQ(two.waves, 1);
   EXPECT_TRUE(std::isnan(two.value));
-  EXPECT_TRUE(std::isnan(significantPeak(t, f, 0.5, 3.0).value));  // no whole wave at all
+  const SignificantPeak twoWhole = significantPeak(t, f, kForcePeriod, 3.9, 12.1);
+  EXPECT_EQ(twoWhole.waves, 2);
+  EXPECT_TRUE(std::isnan(twoWhole.value));
+  const SignificantPeak none = significantPeak(t, f, kForcePeriod, 0.5, 3.0);  // under one period
+  EXPECT_EQ(none.waves, 0);
+  EXPECT_TRUE(std::isnan(none.value));
 }
 
 TEST(WaveAnalysis, LogLinearFitOfAnExponential) {

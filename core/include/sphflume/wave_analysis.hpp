@@ -1,6 +1,7 @@
 #pragma once
-// Analysis of water-level (and force) time series: wave heights and the significant peak (zero
-// up-crossing), harmonic amplitudes, incident/reflected separation with three gauges (Mansard & Funke 1980), and the second
+// Analysis of water-level (and force) time series: wave heights (zero up-crossing), the
+// significant peak of a force (waves at the paddle's period), harmonic amplitudes,
+// incident/reflected separation with three gauges (Mansard & Funke 1980), and the second
 // harmonic split into its bound and free waves.
 #include <limits>
 #include <vector>
@@ -21,23 +22,27 @@ struct WaveStatistics {
 WaveStatistics waveStatistics(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
 
 // One wave of a record, from a zero up-crossing of the window's mean level to the next
-// (crossing times interpolated between samples), its crest-to-trough height and its crest
-// (highest sample).
+// (crossing times interpolated between samples), and its crest-to-trough height.
 struct IndividualWave {
-  double start, end, height, crest;
+  double start, end, height;
 };
 std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, const std::vector<double>& level, double t0,
                                                 double t1, double& meanLevel, int& samples);
 
-// The statistical peak of a record (a force, say), which converges where its single largest
-// sample does not: the mean crest of the highest third of its whole waves (zero up-crossing of
-// the window's mean, as waveStatistics; floor(waves / 3) of them), the crest's analogue of H_1/3.
-// The window's partial waves at either end are left out.
+// The statistical peak of a force driven by a regular wave of the given period, which
+// converges where its single largest sample does not: the mean crest of the highest third
+// (floor(waves / 3)) of its waves, the crest's analogue of H_1/3. The waves are the record's
+// component at the paddle frequency, not its own zero up-crossings, which every fast pressure
+// oscillation adds to: each whole period between consecutive up-crossings of the fitted
+// mean + a1 cos(w t - phi) (harmonicAmplitude's fit) within the window's samples is one wave,
+// its crest the largest sample in it, so impulsive peaks count. Periods that the window cuts
+// are left out. Samples as waveStatistics.
 struct SignificantPeak {
   double value = std::numeric_limits<double>::quiet_NaN();  // NaN: fewer than three whole waves in the window
-  int waves = 0;  // whole waves in the window, the highest third of which value averages
+  int waves = 0;  // whole periods in the window, the highest third of whose crests value averages
 };
-SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double t0, double t1);
+SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<double>& level, double period, double t0,
+                                double t1);
 
 // Least squares of ln y = a + slope x (every y > 0): the slope and its standard error. An
 // exponential decay's rate, in time (heightDecay) or along a flume.
