@@ -97,7 +97,13 @@ SignificantPeak significantPeak(const std::vector<double>& t, const std::vector<
   if (tt.empty() || tt.back() - tt.front() < period) return p;
   // a1 cos wt + b1 sin wt = A cos(wt - phi), phi = arg(a1 + i b1), rises through its mean at
   // wt - phi = -pi/2 (mod 2 pi): the first such instant in the window starts the first wave.
-  const double phase = std::arg(harmonicFit(t, level, period, 1, t0, t1));
+  // A force without a component at the paddle frequency (to rounding: a constant one, say) has
+  // no up-crossings to start its waves at.
+  const std::complex<double> fundamental = harmonicFit(t, level, period, 1, t0, t1);
+  double largest = 0.0;
+  for (double v : f) largest = std::max(largest, std::fabs(v));
+  if (!(std::abs(fundamental) > 1e-9 * largest)) return p;
+  const double phase = std::arg(fundamental);
   const double base = (phase - 0.5 * M_PI) / (2.0 * M_PI) * period;
   const double first = base + std::ceil((tt.front() - base) / period) * period;
   p.waves = int(std::floor((tt.back() - first) / period));

@@ -268,6 +268,12 @@ TEST(WaveAnalysis, SignificantPeakLeavesOutThePeriodsTheWindowCuts) {
   const SignificantPeak none = significantPeak(t, f, kForcePeriod, 0.5, 3.0);  // under one period
   EXPECT_EQ(none.waves, 0);
   EXPECT_TRUE(std::isnan(none.value));
+  // A constant force (a row the water does not reach) has no first harmonic to cross: no waves.
+  for (const double level : {0.0, kForceMean}) {
+    const SignificantPeak flat = significantPeak(t, std::vector<double>(t.size(), level), kForcePeriod, -3.0, 39.0);
+    EXPECT_EQ(flat.waves, 0) << level;
+    EXPECT_TRUE(std::isnan(flat.value)) << level;
+  }
 }
 
 TEST(WaveAnalysis, LogLinearFitOfAnExponential) {

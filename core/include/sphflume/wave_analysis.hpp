@@ -36,7 +36,8 @@ std::vector<IndividualWave> zeroUpCrossingWaves(const std::vector<double>& t, co
 // oscillation adds to: each whole period between consecutive up-crossings of the fitted
 // mean + a1 cos(w t - phi) (harmonicAmplitude's fit) within the window's samples is one wave,
 // its crest the largest sample in it, so impulsive peaks count. Periods that the window cuts
-// are left out. Samples as waveStatistics.
+// are left out; a record without a first harmonic (a constant) has no waves. Samples as
+// waveStatistics.
 struct SignificantPeak {
   double value = std::numeric_limits<double>::quiet_NaN();  // NaN: fewer than three whole waves in the window
   int waves = 0;  // whole periods in the window, the highest third of whose crests value averages
