@@ -17,8 +17,9 @@ the same ratio of the first harmonics (2 a1 at the paddle frequency), which the 
 that one wave's height carries do not move. The plate forces are the net horizontal force on
 each row (N/m, upstream face less downstream face, from the face probes through `sphflume
 analyze --plate-forces`): its largest value over the window, its significant peak F1/3 (the mean
-crest of the highest third of its zero up-crossing waves, which converges in dp where a single
-sample's largest value does not) and its first harmonic's amplitude.
+crest of the highest third of its waves, one a paddle period between up-crossings of its first
+harmonic, which a single sample's spike does not move; none under three whole waves) and its
+first harmonic's amplitude.
 
 With three dp (f1 the finest, ratios r21 = dp2/dp1 and r32 = dp3/dp2) the observed order p
 solves Celik et al.'s (2008) equation, p = ln((f3 - f2) / (f2 - f1)) / ln r at a constant
@@ -298,10 +299,11 @@ def report(a, table):
              "Kt = H_t / H_empty at the gauge 'transmitted', zero up-crossing mean height over t = %g-%g s." % tuple(a.window), "",
              "Kt1 is the same ratio of the first harmonics (2 a1 at the paddle frequency). The plate forces are the net horizontal "
              "force on each row (upstream face less downstream face, kN per metre of width): its peak over the window (one "
-             "sample), its significant peak F1/3 (the mean crest of the highest third of the force's zero up-crossing waves "
-             "about its mean over the window, none under three whole waves; the number of whole waves in brackets) and the "
+             "sample), its significant peak F1/3 (the mean crest of the highest third of the force's waves, one a paddle period "
+             "between up-crossings of its first harmonic, none under three whole waves in the window; the number of whole waves "
+             "in brackets) and the "
              "amplitude of its first harmonic.", "",
-             "H_t and 2 a1 are the transmitted zero up-crossing mean height and first harmonic behind the plates, which need "
+             "H_t and 2 a1 are the transmitted zero up-crossing mean height and first harmonic's height behind the plates, which need "
              "no empty flume: where a dp has none, its Kt and Kt1 are '-'.", "",
              "| variant | dp (m) | Kt | Kt1 | H_t (m) | 2 a1 (m) | run-up H_P (m) | peak net force per row (kN/m) "
              "| F1/3 net force per row (kN/m) |",

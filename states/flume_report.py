@@ -174,7 +174,7 @@ def peak_forces(stats):
 # What peak_forces' figures are, for the tables' captions.
 PEAK_FORCES_CAPTION = ("Net force: the horizontal force on each row of plates (upstream face less downstream face, from the face "
                        "probes; `sphflume analyze --plate-forces`), its largest sample over the window / its significant peak "
-                       "F1/3, the mean crest of the highest third of its zero up-crossing waves about its mean (the statistic "
+                       "F1/3, the mean crest of the highest third of its waves, one a paddle period (the statistic "
                        "of design loads, which one sample's spike does not move; '-' where the window holds fewer than three "
                        "whole waves).")
 
