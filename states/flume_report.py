@@ -106,10 +106,14 @@ def scene_overrides(a, scene, variant):
     thickness = max(piston["max"][0] - piston["min"][0], 2 * spec["physics"]["h_over_dp"] * a.dp)
     sets.append("solids.%d.box.min=[%g,%g]" % (k, piston["max"][0] - thickness, piston["min"][1]))
     if variant:
-        # Plates must be at least 2 dp thick to be watertight on the lattice; face probes at
-        # least dp apart.
-        sets.append("breakwaters.0.thickness=%g" % max(0.1, 2 * a.dp))
-        sets.append("breakwaters.0.face_probe_spacing=%g" % max(0.1, a.dp))
+        # Plates must be at least 2 dp thick to be watertight on the lattice, face probes at
+        # least dp apart: the scene's values, raised where the dp asks for it. A value the user
+        # sets is the user's (the scene check refuses one too small for the dp).
+        given = {kv.split("=", 1)[0] for kv in a.set}
+        plates = spec["breakwaters"][0]
+        for key, least in (("thickness", 2 * a.dp), ("face_probe_spacing", a.dp)):
+            if "breakwaters.0." + key not in given:
+                sets.append("breakwaters.0.%s=%g" % (key, max(plates[key], least)))
     return sets
 
 

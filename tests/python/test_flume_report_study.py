@@ -103,6 +103,14 @@ with tempfile.TemporaryDirectory() as tmp:
     calls.clear()
     report(["--dp", "0.033", "--out", os.path.join(tmp, "dp0.033"), "--set", "physics.cfl=0.15"])
     check(len(calls) == 3, "other overrides: the runs run again (%d runs)" % len(calls))
+    a_sets = json.load(open(os.path.join(tmp, "dp0.033", "breakwater_A", "summary.json")))["overrides"]
+    check([kv for kv in a_sets if kv.startswith("breakwaters.0.")] == ["breakwaters.0.thickness=0.1", "breakwaters.0.face_probe_spacing=0.1"],
+          "the plates keep the scene's thickness and probe spacing (0.1 m) where they exceed 2 dp and dp (%s)" % a_sets)
+    calls.clear()
+    report(["--quick", "--variants", "B", "--out", os.path.join(tmp, "thick"), "--set", "breakwaters.0.thickness=1"])
+    b_sets = json.load(open(os.path.join(tmp, "thick", "breakwater_B_quick", "summary.json")))["overrides"]
+    check([kv for kv in b_sets if "thickness" in kv] == ["breakwaters.0.thickness=1"],
+          "a plate thickness the user sets reaches the run, and nothing after it changes it (%s)" % b_sets)
     calls.clear()
     report(["--dp", "0.025", "--out", os.path.join(tmp, "dp0.025"), "--rerun"])
     check(len(calls) == 3, "--rerun: the runs run again (%d runs)" % len(calls))
