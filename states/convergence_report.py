@@ -6,8 +6,8 @@ difference survives resolution.
     /usr/bin/python3 states/convergence_report.py RUN_DIR... [--window 21.6 29.6]
                      [--sphflume build/core/sphflume] [--out out/convergence.md]
 
-The table goes to --out, the plot of every quantity against dp beside it (convergence.png), and
-the transmitted level of every run over the window (transmitted.png).
+The table goes to --out (OUT.md), the plot of every quantity against dp beside it (OUT.png), and
+the transmitted level of every run over the window (OUT_transmitted.png).
 
 Each RUN_DIR is searched for finished runs (a summary.json beside a gauges.csv): the folders
 of `sphflume run` or `resume`, of tests/bench/flume_gpu_device.sh, or of states/flume_report.py.
@@ -192,10 +192,6 @@ def wavenumber(period, depth):
     return k
 
 
-def paddle_period(scene):
-    return wavemaker(read_scene(scene))[1]["period"]
-
-
 def first_harmonic_height(run, gauge, window, period):
     """2 a1 at the paddle frequency (series_harmonics). One wave's zero up-crossing height
     also moves with the harmonics that the plates shed."""
@@ -239,21 +235,31 @@ def measure(a, runs):
             print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed, only H_t" % dp, file=sys.stderr)
         else:
             h_empty = analyze(a.sphflume, empty, a.window)["columns"]["transmitted"]["mean_height"]
-            h1_empty = first_harmonic_height(empty, "transmitted", a.window, paddle_period(empty["scene"]))
+            h1_empty = first_harmonic_height(empty, "transmitted", a.window, wavemaker(read_scene(empty["scene"]))[1]["period"])
         for v in ("A", "B"):
             run = scenes.get("breakwater_" + v)
             if run is None:
                 continue
             c = analyze(a.sphflume, run, a.window)["columns"]
+            spec = read_scene(run["scene"])
             ht = c["transmitted"]["mean_height"]
-            ht1 = first_harmonic_height(run, "transmitted", a.window, paddle_period(run["scene"]))
+            ht1 = first_harmonic_height(run, "transmitted", a.window, wavemaker(spec)[1]["period"])
             runup = c.get("runup_%s_row1" % v, {}).get("max")
             table.setdefault(v, []).append({"dp": dp, "run": run, "empty": empty, "ht": ht, "ht1": ht1,
                                             "kt": None if empty is None else ht / h_empty,
                                             "kt1": None if empty is None else ht1 / h1_empty,
-                                            "runup": None if runup is None else runup - still_water_level(read_scene(run["scene"])),
+                                            "runup": None if runup is None else runup - still_water_level(spec),
                                             "forces": plate_forces(a.sphflume, run, a.window)})
     return table
+
+
+# The transmission quantities, as the rows of measure() carry them: (key, name in the tables,
+# panel of the plot, symbol and where, in the A/B verdict). One list, so that a name cannot
+# change in the tables without the verdict.
+TRANSMISSION = (("kt", "Kt", "Kt", "Kt", "at the finest dp with an empty flume"),
+                ("kt1", "Kt1", "Kt", "Kt1", "at the finest dp with an empty flume"),
+                ("ht", "H_t (m)", "H_t (m)", "H_t", "at the finest dp"),
+                ("ht1", "2 a1 transmitted (m)", "H_t (m)", "2a1", "at the finest dp"))
 
 
 def quantities(rows):
@@ -264,9 +270,7 @@ def quantities(rows):
     row."""
     def series(key):
         return [(r["dp"], r[key]) for r in rows if r[key] is not None]
-    out = [("Kt", "Kt", series("kt")), ("Kt1", "Kt", series("kt1")),
-           ("H_t (m)", "H_t (m)", series("ht")), ("2 a1 transmitted (m)", "H_t (m)", series("ht1")),
-           ("run-up (m)", "run-up (m)", series("runup"))]
+    out = [(name, panel, series(key)) for key, name, panel, _, _ in TRANSMISSION] + [("run-up (m)", "run-up (m)", series("runup"))]
     for row in sorted({k for r in rows for k in r["forces"]}):
         for key, label in (("max", "peak net force"), ("significant_peak", "significant peak net force F1/3"),
                            ("first_harmonic", "net force, 1st harmonic")):
@@ -323,10 +327,8 @@ def report(a, table):
             results[(v, what)] = res
             lines.append("| %s | %s | %s | %s | %s | %s | %s |" % (v, what, fmt(res["finest"]), fmt(res["extrapolated"]), fmt(res["order"], "%.2f"),
                                                              fmt(res["uncertainty"]), res["note"]))
-    judged = [verdict(results, what, symbol, finest) for what, symbol, finest in (
-        ("Kt", "Kt", "at the finest dp with an empty flume"), ("Kt1", "Kt1", "at the finest dp with an empty flume"),
-        ("H_t (m)", "H_t", "at the finest dp"), ("2 a1 transmitted (m)", "2a1", "at the finest dp"))
-        if ("A", what) in results and ("B", what) in results]
+    judged = [verdict(results, what, symbol, finest) for _, what, _, symbol, finest in TRANSMISSION
+              if ("A", what) in results and ("B", what) in results]
     if judged:
         lines += [""] + judged + ["", "The seed: Kt_A about 0.43, Kt_B about 0.63 from its transmitted heights; both variants "
                                       "have porosity 0.5."]
@@ -368,7 +370,7 @@ def plot(table, path):
 
 
 def plot_transmitted(table, window, path):
-    """transmitted.png: the level at the gauge 'transmitted' behind each variant at every dp (and
+    """OUT_transmitted.png: the level at the gauge 'transmitted' behind each variant at every dp (and
     the empty flume's, dashed, at each dp that has one) over the window and 2 s either side, where
     one sees which crests move H_t from one dp to the next."""
     import matplotlib
@@ -418,7 +420,7 @@ def main():
         f.write(text)
     png = os.path.splitext(a.out)[0] + ".png"
     plot(table, png)
-    levels = os.path.join(os.path.dirname(os.path.abspath(a.out)), "transmitted.png")
+    levels = os.path.splitext(a.out)[0] + "_transmitted.png"
     plot_transmitted(table, a.window, levels)
     print(text, end="")
     print("convergence_report: written to", a.out, "with", png, "and", levels)

@@ -36,7 +36,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import convergence_report  # noqa: E402
-from convergence_report import first_harmonic_height, kn, still_water_level, wavemaker  # noqa: E402
+from convergence_report import first_harmonic_height, kn, read_scene, still_water_level, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 SCENES = os.path.join(HERE, "scenes")
@@ -65,11 +65,6 @@ def parse():
     if any(dp <= 0 for dp in a.dp) or len(set(a.dp)) != len(a.dp):
         p.error("--dp needs positive values, each once (got %s)" % " ".join("%g" % dp for dp in a.dp))
     return a
-
-
-def read_scene(scene):
-    with open(os.path.join(SCENES, scene + ".json")) as f:
-        return json.load(f)
 
 
 def piston_index(spec):

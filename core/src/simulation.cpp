@@ -125,6 +125,17 @@ std::vector<PartMotion<2>> Simulation::motionBetween(double t0, double t1) const
   return m;
 }
 
+// The remedy names the field the scene sets: a user who follows "raise physics.c0" in a scene
+// with c0_coefficient would only get the error that both are given.
+std::string Simulation::raiseSoundSpeed() const {
+  std::ostringstream s;
+  if (scene_.physics.c0 > 0.0)
+    s << "raise physics.c0 (now " << constants_.c0 << " m/s)";
+  else
+    s << "raise physics.c0_coefficient (now " << scene_.physics.c0Coefficient << ", so c0 = " << constants_.c0 << " m/s)";
+  return s.str();
+}
+
 void Simulation::fail(const StepMaxima& m) {
   std::ostringstream s;
   s << "run stopped at t = " << time_ << " s (step " << steps_ << "): ";
@@ -139,16 +150,16 @@ void Simulation::fail(const StepMaxima& m) {
   switch (m.fault) {
     case Fault::NotFinite:
       s << kind << " particle " << i << " of '" << part << "' has a non-finite position or velocity: the run went unstable. "
-        << "Lower physics.cfl or raise physics.c0";
+        << "Lower physics.cfl or " << raiseSoundSpeed();
       break;
     case Fault::LeftDomain:
       s << "fluid particle " << i << " of '" << part << "' left the domain at " << where(ps.pos[i])
-        << ". Enlarge 'domain' if water really goes there; otherwise the run went unstable (lower physics.cfl, raise physics.c0)";
+        << ". Enlarge 'domain' if water really goes there; otherwise the run went unstable (lower physics.cfl, " << raiseSoundSpeed() << ")";
       break;
     case Fault::DensityOutOfRange:
       s << kind << " particle " << i << " of '" << part << "' at " << where(ps.pos[i]) << " has density " << ps.rho[i]
         << " kg/m^3, outside [" << config_.rhoMin << ", " << config_.rhoMax << "]: the flow is far more compressed or stretched "
-        << "than weakly compressible SPH allows. Raise physics.c0 (now " << constants_.c0 << " m/s) or lower physics.cfl";
+        << "than weakly compressible SPH allows: " << raiseSoundSpeed() << " or lower physics.cfl";
       break;
     case Fault::None:
       s << "no fault";  // fail() is called only with one
@@ -172,7 +183,7 @@ void Simulation::step(double target) {
   if (!(dt > 1e-12 * std::max(1.0, h / c0))) {
     std::ostringstream s;  // no particle to name: the step itself is gone
     s << "run stopped at t = " << time_ << " s (step " << steps_ << "): the time step collapsed to " << dt
-      << " s (largest acceleration " << m.maxAcc << " m/s^2, speed " << m.maxSpeed << " m/s). Lower physics.cfl or raise physics.c0";
+      << " s (largest acceleration " << m.maxAcc << " m/s^2, speed " << m.maxSpeed << " m/s). Lower physics.cfl or " << raiseSoundSpeed();
     throw RunError(s.str());
   }
   backend_->finishStep(float(dt), motionBetween(time_, time_ + 0.5 * dt), motionBetween(time_, time_ + dt));

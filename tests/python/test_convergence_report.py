@@ -114,6 +114,8 @@ with tempfile.TemporaryDirectory() as tmp:
           "B's records have no face probes: no forces, the rest of its rows kept")
     png = os.path.join(tmp, "convergence.png")
     check(os.path.getsize(png) > 10000 if os.path.exists(png) else False, "the plot beside the table (%s)" % png)
+    levels = os.path.join(tmp, "convergence_transmitted.png")
+    check(os.path.getsize(levels) > 10000 if os.path.exists(levels) else False, "the transmitted levels beside the table, named from it (%s)" % levels)
     bad = subprocess.run([sys.executable, os.path.join(source, "states", "convergence_report.py"), os.path.join(tmp, "nope"), "--sphflume", sphflume],
                          capture_output=True, text=True)
     check(bad.returncode == 2 and "no such folder" in bad.stderr, "a missing folder: exit 2, named")

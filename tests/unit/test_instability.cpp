@@ -9,10 +9,7 @@ namespace {
 
 using namespace sph;
 
-std::string stopMessage(const std::vector<std::string>& sets, Simulation** keep = nullptr) {
-  std::vector<Override> o;
-  for (const auto& s : sets) o.push_back(parseOverride(s));
-  const Scene sc = readScene(SPHFLUME_SCENES "/dam_break.json", o);
+std::string stopMessageOf(const Scene& sc, Simulation** keep = nullptr) {
   auto* sim = new Simulation(sc, BackendChoice{"cpu", 0});
   std::string message = "(no stop)";
   try {
@@ -28,17 +25,37 @@ std::string stopMessage(const std::vector<std::string>& sets, Simulation** keep 
   return message;
 }
 
+Scene damBreak(const std::vector<std::string>& sets) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parseOverride(s));
+  return readScene(SPHFLUME_SCENES "/dam_break.json", o);
+}
+
+std::string stopMessage(const std::vector<std::string>& sets, Simulation** keep = nullptr) {
+  return stopMessageOf(damBreak(sets), keep);
+}
+
 TEST(Instability, SpeedOfSoundFarTooLowStopsTheRun) {
   Simulation* sim = nullptr;
   // c0 = sqrt(g 2a): the flow itself reaches Mach 1, far beyond weak compressibility.
   const std::string m = stopMessage({"physics.c0_coefficient=1", "physics.alpha=0"}, &sim);
   EXPECT_NE(m.find("run stopped at t = "), std::string::npos) << m;
   EXPECT_NE(m.find("particle "), std::string::npos) << m;
-  EXPECT_NE(m.find("physics.c0"), std::string::npos) << m;
+  EXPECT_NE(m.find("raise physics.c0_coefficient (now 1, so c0 = "), std::string::npos)
+      << "the remedy names the field this scene sets: " << m;
   EXPECT_GT(sim->steps(), 0);
   EXPECT_GT(sim->samples().rows.size(), 2u) << "samples before the stop must stay available";
   EXPECT_GT(sim->wallSeconds(), 0.0);
   delete sim;
+}
+
+TEST(Instability, ExplicitSpeedOfSoundIsTheFieldToRaise) {
+  // c0 given in m/s (the scene file gives a coefficient, so set here): the remedy names physics.c0.
+  Scene sc = damBreak({"physics.alpha=0"});
+  sc.physics.c0 = 3.0;
+  const std::string m = stopMessageOf(sc);
+  EXPECT_NE(m.find("run stopped at t = "), std::string::npos) << m;
+  EXPECT_NE(m.find("raise physics.c0 (now 3 m/s)"), std::string::npos) << m;
 }
 
 TEST(Instability, TimeStepFarTooLargeStopsTheRun) {

@@ -95,6 +95,7 @@ class Simulation {
   void sample();
   std::vector<PartMotion<2>> motionBetween(double t0, double t1) const;
   [[noreturn]] void fail(const StepMaxima& m);
+  std::string raiseSoundSpeed() const;
 
   Scene scene_;
   RunConstants constants_;
