@@ -292,13 +292,15 @@ def quick(a):
 
 def convergence(a, folders):
     """OUT/report.md: the study's quantities against dp (convergence_report's table, verdict and
-    plot) over the runs of each dp's folder."""
+    plots) over the runs of each dp's folder."""
     table = convergence_report.measure(a, convergence_report.find_runs(folders))
     text = convergence_report.report(a, table)
     convergence_report.plot(table, os.path.join(a.out, "convergence.png"))
+    convergence_report.plot_transmitted(table, a.window, os.path.join(a.out, "convergence_transmitted.png"))
     links = ["- dp = %s m: [report](%s/report.md)" % (os.path.basename(d)[2:], os.path.basename(d)) for d in folders]
     with open(os.path.join(a.out, "report.md"), "w") as f:
-        f.write(text + "\n![Kt, run-up and plate forces against dp](convergence.png)\n\nEach dp's own report "
+        f.write(text + "\n![Kt, run-up and plate forces against dp](convergence.png)\n\n"
+                "![The level at 'transmitted' behind each variant at every dp, the empty flume dashed](convergence_transmitted.png)\n\nEach dp's own report "
                 "(hydrographs, pressure profiles, velocity snapshots):\n\n" + "\n".join(links) + "\n")
     print(text, end="")
     print("flume_report: convergence study in", os.path.join(a.out, "report.md"))

@@ -94,6 +94,8 @@ with tempfile.TemporaryDirectory() as tmp:
           "dp 0.025's own table: row 1's peak 7.5 kN/m beside its F1/3, none over 22-30 s (one whole wave), and the caption says what F1/3 is")
     check("Kt_A - Kt_B at the finest dp" in text and "survives resolution" in text, "the A/B verdict")
     check(os.path.getsize(os.path.join(tmp, "convergence.png")) > 10000, "the plot beside the report")
+    check(os.path.getsize(os.path.join(tmp, "convergence_transmitted.png")) > 10000 and "(convergence_transmitted.png)" in text,
+          "the transmitted levels beside the report, linked from it")
     check(all("dp%s/report.md" % dp in text for dp in ladder), "the report links each dp's report")
 
     calls.clear()
