@@ -192,6 +192,11 @@ def wavenumber(period, depth):
     return k
 
 
+def paddle_period(spec):
+    """The period (s) of a scene's piston wave."""
+    return wavemaker(spec)[1]["period"]
+
+
 def first_harmonic_height(run, gauge, window, period):
     """2 a1 at the paddle frequency (series_harmonics). One wave's zero up-crossing height
     also moves with the harmonics that the plates shed."""
@@ -235,7 +240,7 @@ def measure(a, runs):
             print("convergence_report: no flume_empty at dp %g: its Kt cannot be formed, only H_t" % dp, file=sys.stderr)
         else:
             h_empty = analyze(a.sphflume, empty, a.window)["columns"]["transmitted"]["mean_height"]
-            h1_empty = first_harmonic_height(empty, "transmitted", a.window, wavemaker(read_scene(empty["scene"]))[1]["period"])
+            h1_empty = first_harmonic_height(empty, "transmitted", a.window, paddle_period(read_scene(empty["scene"])))
         for v in ("A", "B"):
             run = scenes.get("breakwater_" + v)
             if run is None:
@@ -243,7 +248,7 @@ def measure(a, runs):
             c = analyze(a.sphflume, run, a.window)["columns"]
             spec = read_scene(run["scene"])
             ht = c["transmitted"]["mean_height"]
-            ht1 = first_harmonic_height(run, "transmitted", a.window, wavemaker(spec)[1]["period"])
+            ht1 = first_harmonic_height(run, "transmitted", a.window, paddle_period(spec))
             runup = c.get("runup_%s_row1" % v, {}).get("max")
             table.setdefault(v, []).append({"dp": dp, "run": run, "empty": empty, "ht": ht, "ht1": ht1,
                                             "kt": None if empty is None else ht / h_empty,
@@ -395,6 +400,15 @@ def plot_transmitted(table, window, path):
     plt.close(fig)
 
 
+def plots(table, window, stem):
+    """STEM.png (every quantity against dp) and STEM_transmitted.png (the level behind each
+    variant at every dp); returns their paths."""
+    png, levels = stem + ".png", stem + "_transmitted.png"
+    plot(table, png)
+    plot_transmitted(table, window, levels)
+    return png, levels
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", nargs="+", metavar="RUN_DIR")
@@ -418,10 +432,7 @@ def main():
     os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
         f.write(text)
-    png = os.path.splitext(a.out)[0] + ".png"
-    plot(table, png)
-    levels = os.path.splitext(a.out)[0] + "_transmitted.png"
-    plot_transmitted(table, a.window, levels)
+    png, levels = plots(table, a.window, os.path.splitext(a.out)[0])
     print(text, end="")
     print("convergence_report: written to", a.out, "with", png, "and", levels)
     return 0

@@ -36,7 +36,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import convergence_report  # noqa: E402
-from convergence_report import first_harmonic_height, kn, read_scene, still_water_level, wavemaker  # noqa: E402
+from convergence_report import first_harmonic_height, kn, paddle_period, read_scene, still_water_level, wavemaker  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 SCENES = os.path.join(HERE, "scenes")
@@ -258,8 +258,7 @@ def quick(a):
         out, wall = run_scene(a, scene, v)
         stats = analyze(a, out, scene, v)
         c, refl = stats["columns"], stats["reflection"]
-        period = wavemaker(spec)[1]["period"]
-        transmitted1 = first_harmonic_height({"dir": out}, "transmitted", a.window, period)
+        transmitted1 = first_harmonic_height({"dir": out}, "transmitted", a.window, paddle_period(spec))
         kt = transmitted1 / refl["incident_height"]
         runup = c["runup_%s_row1" % v]["max"] - still
         lines += ["# Variant %s, quick look (compact flume, dp = %g m, 22 s)" % (v, a.dp), "",
@@ -295,8 +294,7 @@ def convergence(a, folders):
     plots) over the runs of each dp's folder."""
     table = convergence_report.measure(a, convergence_report.find_runs(folders))
     text = convergence_report.report(a, table)
-    convergence_report.plot(table, os.path.join(a.out, "convergence.png"))
-    convergence_report.plot_transmitted(table, a.window, os.path.join(a.out, "convergence_transmitted.png"))
+    convergence_report.plots(table, a.window, os.path.join(a.out, "convergence"))
     links = ["- dp = %s m: [report](%s/report.md)" % (os.path.basename(d)[2:], os.path.basename(d)) for d in folders]
     with open(os.path.join(a.out, "report.md"), "w") as f:
         f.write(text + "\n![Kt, run-up and plate forces against dp](convergence.png)\n\n"
