@@ -3,6 +3,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_library(sphflume_core STATIC
+  src/absorbing_piston.cpp
   src/cpu_backend.cpp
   src/expression.cpp
   src/fluid_audit.cpp

@@ -12,6 +12,7 @@ add_executable(sphflume_unit_tests
   unit/test_dam_break.cpp
   unit/test_wave_theory.cpp
   unit/test_wave_flume.cpp
+  unit/test_absorbing_piston.cpp
   unit/test_instability.cpp
   unit/test_gauges.cpp
   unit/test_stability.cpp
@@ -29,7 +30,7 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
-foreach(suite FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory StreamFunction WaveAnalysis WaveFlume Instability Gauges
+foreach(suite AbsorbingPiston ClosedFlume FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory StreamFunction WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak PlatesDamBreakFlumeScheme PlatesDamBreakKernelCorrection NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
               StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure KernelCorrection WallPairs CompensatedPositions)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)

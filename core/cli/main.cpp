@@ -279,7 +279,7 @@ void writeOutputs(const std::filesystem::path& dir, sph::Simulation& sim, const 
   s["volume_initial"] = sim.initialFluidVolume();
   s["warnings"] = sim.scene().warnings;
   try {
-    const sph::FluidAudit audit = sph::auditFluid(sim.scene(), sim.freshParticles(), sim.time(), sim.constants().mass);
+    const sph::FluidAudit audit = sph::auditFluid(sim.scene(), sim.freshParticles(), sim.solidDisplacements(), sim.constants().mass);
     s["volume_final"] = audit.volume;
     s["fluid_audit"] = auditJson(sim, audit, s["warnings"]);
   } catch (const std::exception&) {  // the backend that failed cannot hand its particles back

@@ -109,6 +109,8 @@ std::string payload(const Checkpoint& c) {
   for (const std::vector<double>& row : s.samples.rows) w.put(row);
   const ParticleSet<2>& p = s.particles.set;
   w.put(p.partNames), w.put(p.pos), w.put(p.posLow), w.put(p.vel), w.put(p.rho), w.put(p.type), w.put(p.part), w.put(s.particles.ids), w.put(s.particles.sortCells);
+  const AbsorberState& a = s.absorber;
+  w.put(a.stillLevel), w.put(a.correction), w.put(a.velocity), w.put(a.lastSample), w.put(a.recent);
   return w.bytes();
 }
 
@@ -139,6 +141,8 @@ Checkpoint fromPayload(const std::string& bytes, const std::string& path) {
   }
   ParticleSet<2>& p = s.particles.set;
   r.get(p.partNames), r.get(p.pos), r.get(p.posLow), r.get(p.vel), r.get(p.rho), r.get(p.type), r.get(p.part), r.get(s.particles.ids), r.get(s.particles.sortCells);
+  AbsorberState& a = s.absorber;
+  r.get(a.stillLevel), r.get(a.correction), r.get(a.velocity), r.get(a.lastSample), r.get(a.recent);
   r.finish();
   return c;
 }

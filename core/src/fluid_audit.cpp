@@ -10,7 +10,7 @@ bool deepInside(const Shape& s, const Point2& p, double dp) {
          s.contains({p[0], p[1] - d});
 }
 
-FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, double t, double mass) {
+FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, const std::vector<Point2>& displacement, double mass) {
   FluidAudit a;
   for (size_t i = 0; i < ps.size(); ++i) {
     if (ps.type[i] != kParticleFluid) continue;
@@ -21,9 +21,9 @@ FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, double t, doubl
     }
     a.volume += mass / double(ps.rho[i]);
     if (p[0] < sc.domainMin[0] || p[0] > sc.domainMax[0] || p[1] < sc.domainMin[1] || p[1] > sc.domainMax[1]) ++a.outsideDomain;
-    for (const Solid& s : sc.solids) {
-      const Motion* m = s.motion.get();
-      const Point2 atRest = m ? Point2{p[0] - (m->x(t) - m->x(0.0)), p[1] - (m->z(t) - m->z(0.0))} : p;
+    for (size_t k = 0; k < sc.solids.size(); ++k) {
+      const Solid& s = sc.solids[k];
+      const Point2 atRest{p[0] - displacement[k][0], p[1] - displacement[k][1]};
       if (!deepInside(s.shape, atRest, sc.dp)) continue;
       ++a.insideSolid;
       ++a.insideBySolid[s.name];

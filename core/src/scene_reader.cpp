@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -330,9 +331,16 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
     const double gain = w.inRange("height_gain", 1.0, 0.8, 1.25,
                                   "the piston makes the wave for height x height_gain; a calibration moves it by a few per cent "
                                   "(states/calibrate_wavemaker.py)");
+    const double duration = w.number("duration", std::numeric_limits<double>::infinity());
+    if (!(duration >= rampTime))
+      w.fail("duration", "= " + fmt(duration) + " s must be at least the ramp (" + fmt(rampTime) +
+                             " s): the train runs for duration, then ramps down over the ramp; omit it for a train without end");
+    motion->absorbing = w.boolean("absorption", false);
+    if (motion->absorbing && s.shape.kind != Shape::Kind::Box)
+      w.fail("absorption", "needs a piston that is a box (its face at box.max[0], the water in front of it)");
     const PistonWave pw = [&] {
       try {
-        return PistonWave(wave, rampTime, theory, gain);
+        return PistonWave(wave, rampTime, theory, gain, duration);
       } catch (const std::runtime_error& e) {
         w.fail(gain != 1.0 ? "height_gain" : "height", std::string("cannot be made: ") + e.what());
       }
@@ -351,11 +359,14 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
                             fmt(kSecondOrderUrsellLimit) + "), where a linear or second-order piston motion sheds spurious " +
                             "harmonics. Set theory \"stream_function\" with second_harmonic \"ad_hoc\" (Zhang & Schaffer's " +
                             "shallow-water generation)");
-    const double reach = pw.reach();
+    // An absorbing piston may have to swallow a wave as high as its own (a wall at the far
+    // end reflects it all): its correction can reach as far again.
+    const double reach = (motion->absorbing ? 2.0 : 1.0) * pw.reach();
     const double behind = s.shape.boundsMin()[0] - sc.domainMin[0];
     if (reach > behind + 1e-9)
-      w.fail("height", "needs a piston stroke S = " + fmt(pw.stroke()) + " m, so the piston swings " + fmt(reach) +
-                           " m back, but there are only " + fmt(behind) + " m behind it inside the domain; move the piston (and the water) " +
+      w.fail("height", "needs a piston stroke S = " + fmt(pw.stroke()) + " m, so the piston swings " + fmt(reach) + " m back" +
+                           (motion->absorbing ? " (twice its reach: absorption may need as much again)" : "") + ", but there are only " +
+                           fmt(behind) + " m behind it inside the domain; move the piston (and the water) " +
                            "downstream by " + fmt(reach - behind) + " m or lower the wave");
     motion->x = [pw](double t) { return pw.displacement(t); };
     motion->wave = pw;
@@ -477,7 +488,21 @@ void checkUniqueColumns(const Scene& sc, size_t listedGauges, size_t listedProbe
   };
   for (size_t i = 0; i < sc.gauges.size(); ++i) add("gauges", i, listedGauges, sc.gauges[i].name);
   for (size_t i = 0; i < sc.probes.size(); ++i) add("probes", i, listedProbes, sc.probes[i].name);
+  for (size_t i = 0; i < sc.solids.size(); ++i)
+    if (sc.solids[i].motion && sc.solids[i].motion->absorbing)
+      for (const std::string& name : absorbingPistonColumns(sc.solids[i].name))
+        if (!columns.insert(name).second)
+          throw SceneError("scene field 'solids." + std::to_string(i) + ".name': its absorbing piston records the column '" + name +
+                           "', which a gauge or probe already has: rename one of them");
 }
+
+}  // namespace
+
+std::vector<std::string> absorbingPistonColumns(const std::string& solidName) {
+  return {solidName + "_level", solidName + "_correction"};
+}
+
+namespace {
 
 const json kEmptyObject = json::object();
 
@@ -526,6 +551,11 @@ Scene buildScene(const json& root, const std::string& source) {
     if (s.shape.kind == Shape::Kind::Tank && s.shape.thickness == 0.0)
       s.shape.thickness = std::ceil(2.0 * sc.h() / sc.dp - 1e-9) * sc.dp;  // walls as thick as the kernel support
     if (f.has("motion")) s.motion = readMotion(f, sc, s);
+    if (s.motion && s.motion->absorbing)
+      for (const Solid& other : sc.solids)
+        if (other.motion && other.motion->absorbing)
+          throw SceneError("scene field '" + where + ".motion.wave.absorption': '" + other.name +
+                           "' absorbs already; one absorbing piston per flume");
     sc.solids.push_back(std::move(s));
   }
   const json& gauges = r.listOrEmpty("gauges");

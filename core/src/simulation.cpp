@@ -105,11 +105,28 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   samples_.columns.push_back("time");
   for (const Gauge& g : scene_.gauges) samples_.columns.push_back(g.name);
   for (const Probe& p : scene_.probes) samples_.columns.push_back(p.name);
+  for (const Solid& s : scene_.solids)
+    if (s.motion && s.motion->absorbing)
+      for (const std::string& c : absorbingPistonColumns(s.name)) samples_.columns.push_back(c);
   for (const Gauge& g : scene_.gauges) samplePoints_.gaugeX.push_back(g.x);
   samplePoints_.zMin = config_.grid.origin[1];
   samplePoints_.zMax = scene_.domainMax[1];
   for (const Probe& p : scene_.probes) samplePoints_.probeX.push_back(p.point[0]), samplePoints_.probeZ.push_back(p.point[1]);
+  setUpAbsorber();
   sample();
+}
+
+// The level is read 2h in front of the face: the nearest line whose kernel sum holds water
+// only, and where the wave lags the face by just k 2h (2 degrees in the seed's flume). Drift
+// control over ten periods: slower than any wave, faster than the mean level's creep.
+void Simulation::setUpAbsorber() {
+  for (size_t s = 0; s < scene_.solids.size(); ++s) {
+    const Motion* mo = scene_.solids[s].motion.get();
+    if (!mo || !mo->absorbing) continue;
+    const PistonWave& wave = *mo->wave;
+    absorber_.emplace(wave, scene_.solids[s].shape.max[0], 2.0 * constants_.h, 10.0 * wave.wave.period, scene_.run.gaugeInterval);
+    absorberSolid_ = s;
+  }
 }
 
 std::vector<PartMotion<2>> Simulation::motionBetween(double t0, double t1) const {
@@ -121,6 +138,11 @@ std::vector<PartMotion<2>> Simulation::motionBetween(double t0, double t1) const
     PartMotion<2>& pm = m[scene_.fluids.size() + s];
     pm.delta = {float(mo->x(t1) - mo->x(t0)), float(mo->z(t1) - mo->z(t0))};
     pm.vel = {float((mo->x(t1 + eps) - mo->x(t1 - eps)) / (2 * eps)), float((mo->z(t1 + eps) - mo->z(t1 - eps)) / (2 * eps))};
+  }
+  if (absorber_) {  // steps land on the samples, so the correction is linear over the step
+    PartMotion<2>& pm = m[scene_.fluids.size() + absorberSolid_];
+    pm.delta[0] += float(absorber_->correction(t1) - absorber_->correction(t0));
+    pm.vel[0] += float(absorber_->velocity());
   }
   return m;
 }
@@ -278,27 +300,60 @@ ParticleSet<2> Simulation::freshParticles() {
   return ps;
 }
 
+std::vector<Point2> Simulation::solidDisplacements() const {
+  std::vector<Point2> d(scene_.solids.size(), Point2{0.0, 0.0});
+  for (size_t s = 0; s < scene_.solids.size(); ++s)
+    if (const Motion* mo = scene_.solids[s].motion.get()) d[s] = {mo->x(time_) - mo->x(0.0), mo->z(time_) - mo->z(0.0)};
+  if (absorber_) d[absorberSolid_][0] += absorber_->correction(time_);
+  return d;
+}
+
 void Simulation::sample() {
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> row{time_};
   nextSample_ = (std::floor(time_ / scene_.run.gaugeInterval + 1e-9) + 1.0) * scene_.run.gaugeInterval;
   std::vector<double> levels, pressures;
-  const bool any = !samplePoints_.gaugeX.empty() || !samplePoints_.probeX.empty();
-  if (any && !backend_->sample(samplePoints_, levels, pressures)) {
+  // The absorbing piston's gauge is sampled with the others, as one more gauge at the end.
+  std::optional<SamplePoints> withPaddle;
+  if (absorber_) withPaddle = samplePoints_, withPaddle->gaugeX.push_back(absorber_->gaugeX(time_));
+  const SamplePoints& points = withPaddle ? *withPaddle : samplePoints_;
+  const bool any = !points.gaugeX.empty() || !points.probeX.empty();
+  if (any && !backend_->sample(points, levels, pressures)) {
     const ParticleSet<2>& ps = particles();
     const std::vector<float> p = this->pressures();
     const ParticleSetView view(ps, p, float(constants_.mass));
-    std::vector<double> columns = samplePoints_.gaugeX;
-    columns.insert(columns.end(), samplePoints_.probeX.begin(), samplePoints_.probeX.end());
+    std::vector<double> columns = points.gaugeX;
+    columns.insert(columns.end(), points.probeX.begin(), points.probeX.end());
     const GaugeIndex index(view.view(), scene_.physics.kernel, constants_.h, columns);
-    for (double x : samplePoints_.gaugeX) levels.push_back(index.waterLevel(x, samplePoints_.zMin, samplePoints_.zMax));
-    for (size_t k = 0; k < samplePoints_.probeX.size(); ++k)
-      pressures.push_back(index.probePressure(samplePoints_.probeX[k], samplePoints_.probeZ[k]));
+    for (double x : points.gaugeX) levels.push_back(index.waterLevel(x, points.zMin, points.zMax));
+    for (size_t k = 0; k < points.probeX.size(); ++k) pressures.push_back(index.probePressure(points.probeX[k], points.probeZ[k]));
+  }
+  double paddleLevel = 0.0;
+  if (absorber_) {
+    paddleLevel = levels.back();
+    absorber_->measure(time_, paddleLevel);
+    levels.pop_back();
   }
   row.insert(row.end(), levels.begin(), levels.end());
   row.insert(row.end(), pressures.begin(), pressures.end());
+  if (absorber_) row.push_back(paddleLevel), row.push_back(absorber_->correction(time_));
   samples_.rows.push_back(std::move(row));
   sampleWall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (absorber_) guardPistonStroke();
+}
+
+// The correction must not carry the piston out of the domain (the scene check leaves room for
+// a correction as large as the wave itself); a flume that needs more has a wave the piston
+// cannot swallow. The samples so far are kept.
+void Simulation::guardPistonStroke() const {
+  const Solid& piston = scene_.solids[absorberSolid_];
+  const double back = piston.shape.min[0] + solidDisplacements()[absorberSolid_][0];
+  if (back >= scene_.domainMin[0]) return;
+  std::ostringstream s;
+  s << "run stopped at t = " << time_ << " s: the absorbing piston '" << piston.name << "' would leave the domain (its back at x "
+    << back << " m): its correction reached " << absorber_->correction(time_) << " m. More wave comes back than it can swallow; "
+    << "give it more room behind (move the piston and the water downstream) or switch motion.wave.absorption off";
+  throw RunError(s.str());
 }
 
 }  // namespace sph

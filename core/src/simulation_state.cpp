@@ -17,6 +17,7 @@ RunState Simulation::state() {
   s.particles.set = particles_;
   s.particles.set.ghost.clear();  // mDBC's ghost offsets follow from the scene (restore)
   backend_->downloadOrdered(s.particles);
+  if (absorber_) s.absorber = absorber_->state();
   return s;
 }
 
@@ -67,6 +68,7 @@ void Simulation::restore(const RunState& s) {
   wall_ = s.wallSeconds;
   sampleWall_ = s.sampleSeconds;
   samples_ = s.samples;
+  if (absorber_) absorber_->restore(s.absorber);
 }
 
 }  // namespace sph

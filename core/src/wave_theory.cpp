@@ -104,8 +104,8 @@ std::vector<PistonWave::Harmonic> pistonHarmonics(const WaveParameters& w, Wavem
 
 }  // namespace
 
-PistonWave::PistonWave(const WaveParameters& w, double ramp, WavemakerTheory t, double gain)
-    : wave(w), rampTime(ramp), theory(t), heightGain(gain), harmonics(pistonHarmonics(generated(), t)) {}
+PistonWave::PistonWave(const WaveParameters& w, double ramp, WavemakerTheory t, double gain, double length)
+    : wave(w), rampTime(ramp), duration(length), theory(t), heightGain(gain), harmonics(pistonHarmonics(generated(), t)) {}
 
 WaveParameters PistonWave::generated() const {
   WaveParameters g = wave;
@@ -117,42 +117,41 @@ double PistonWave::stroke() const { return 2.0 * std::hypot(harmonics[0].cos, ha
 
 double PistonWave::reach() const {
   double largest = 0.0;
-  for (int i = 0; i < 720; ++i) largest = std::max(largest, std::fabs(displacement(rampTime + wave.period * i / 720.0)));
+  for (int i = 0; i < 720; ++i) {
+    double x = 0.0;
+    for (size_t n = 1; n <= harmonics.size(); ++n) x += harmonicDisplacement(n, wave.period * i / 720.0);
+    largest = std::max(largest, std::fabs(x));
+  }
   return largest;
 }
 
-double PistonWave::displacement(double t) const {
+double PistonWave::envelope(double t) const {
   if (t <= 0.0) return 0.0;
-  const double omega = 2.0 * M_PI / wave.period;
-  const double ramp = t < rampTime ? 0.5 * (1.0 - std::cos(M_PI * t / rampTime)) : 1.0;
+  const auto rise = [this](double s) { return s < rampTime ? 0.5 * (1.0 - std::cos(M_PI * s / rampTime)) : 1.0; };
+  return t <= duration ? rise(t) : rise(t) * (1.0 - rise(t - duration));
+}
+
+double PistonWave::harmonicDisplacement(size_t n, double t) const {
+  const double arg = double(n) * 2.0 * M_PI / wave.period * t;
+  return harmonics[n - 1].cos * std::cos(arg) + harmonics[n - 1].sin * std::sin(arg);
+}
+
+double PistonWave::harmonicVelocity(size_t n, double t) const {
+  const double rate = double(n) * 2.0 * M_PI / wave.period, arg = rate * t;
+  return rate * (harmonics[n - 1].sin * std::cos(arg) - harmonics[n - 1].cos * std::sin(arg));
+}
+
+double PistonWave::displacement(double t) const {
+  const double e = envelope(t);
+  if (e == 0.0) return 0.0;
   double x = 0.0;
-  for (size_t n = 0; n < harmonics.size(); ++n) {
-    const double arg = double(n + 1) * omega * t;
-    x += harmonics[n].cos * std::cos(arg) + harmonics[n].sin * std::sin(arg);
-  }
-  return ramp * x;
+  for (size_t n = 1; n <= harmonics.size(); ++n) x += harmonicDisplacement(n, t);
+  return e * x;
 }
 
 namespace {
 
 using Complex = std::complex<double>;
-
-// The first J evanescent wavenumbers kappa_j of w^2 = -g kappa tan(kappa d), one in each
-// ((j - 1/2) pi, j pi) / d, by bisection of kappa sin(kappa d) + nu cos(kappa d) (no poles).
-std::vector<double> evanescentWavenumbers(double nu, double d, int J) {
-  std::vector<double> kappa(static_cast<size_t>(J));
-  for (int j = 1; j <= J; ++j) {
-    double lo = (j - 0.5) * M_PI / d, hi = j * M_PI / d;
-    const auto f = [&](double q) { return q * std::sin(q * d) + nu * std::cos(q * d); };
-    const bool fLoPositive = f(lo) > 0.0;
-    for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      ((f(mid) > 0.0) == fLoPositive ? lo : hi) = mid;
-    }
-    kappa[size_t(j - 1)] = 0.5 * (lo + hi);
-  }
-  return kappa;
-}
 
 // X2 (the complex amplitude of e^{2 i w t}) with J evanescent modes, for X1 = -i S/2.
 Complex secondOrderAmplitude(const WaveParameters& w, int J) {
@@ -189,6 +188,22 @@ Complex secondOrderAmplitude(const WaveParameters& w, int J) {
 }
 
 }  // namespace
+
+// One root in each ((j - 1/2) pi, j pi) / d, by bisection of kappa sin(kappa d) + nu cos(kappa d) (no poles).
+std::vector<double> evanescentWavenumbers(double nu, double d, int J) {
+  std::vector<double> kappa(static_cast<size_t>(J));
+  for (int j = 1; j <= J; ++j) {
+    double lo = (j - 0.5) * M_PI / d, hi = j * M_PI / d;
+    const auto f = [&](double q) { return q * std::sin(q * d) + nu * std::cos(q * d); };
+    const bool fLoPositive = f(lo) > 0.0;
+    for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      ((f(mid) > 0.0) == fLoPositive ? lo : hi) = mid;
+    }
+    kappa[size_t(j - 1)] = 0.5 * (lo + hi);
+  }
+  return kappa;
+}
 
 SecondOrderMotion secondOrderPistonMotion(const WaveParameters& w) {
   constexpr int kModes = 100;

@@ -318,6 +318,37 @@ TEST(GpuSimulation, DamBreakFrontFollowsMartinAndMoyceLikeTheCpu) {
   expectFluidIntact(fluidReport(gpu));
 }
 
+// The absorbing piston (absorbing_piston.hpp) on both backends: the controller runs on the host
+// from the level each backend samples, so the two must move the piston alike. Rounding grows
+// about linearly over the 13 000 steps (the header's argument), far below the bounds: 1 % of
+// the stroke for the correction, 0.1 dp for the levels. A backend that sampled the paddle's
+// gauge elsewhere, or moved the piston without its correction, differs by the correction itself
+// (2 to 14 mm here, a third to a quarter of the stroke).
+TEST(GpuSimulation, AbsorbingPistonMovesLikeTheCpu) {
+  SKIP_WITHOUT_GPU();
+  Scene sc = loadScene("closed_flume");
+  sc.run.endTime = 4.0;
+  Simulation cpu(sc, BackendChoice{"cpu", 0}), gpu(sc, BackendChoice{"cuda", 0});
+  cpu.advanceTo(sc.run.endTime);
+  gpu.advanceTo(sc.run.endTime);
+  const SampleTable &c = cpu.samples(), &g = gpu.samples();
+  ASSERT_EQ(c.rows.size(), g.rows.size());
+  const std::vector<double> cc = c.column("piston_correction"), gc = g.column("piston_correction");
+  double worstCorrection = 0.0, worstLevel = 0.0, largest = 0.0;
+  for (size_t r = 0; r < cc.size(); ++r) {
+    worstCorrection = std::max(worstCorrection, std::fabs(cc[r] - gc[r]));
+    largest = std::max(largest, std::fabs(cc[r]));
+    for (size_t k = 1; k <= sc.gauges.size(); ++k) worstLevel = std::max(worstLevel, std::fabs(c.rows[r][k] - g.rows[r][k]));
+  }
+  const double stroke = sc.solids[1].motion->wave->stroke();
+  std::printf("absorbing piston to t = %.1f s: largest correction %.4f m, largest cpu/gpu difference %.3g m (correction), %.3g dp (levels)\n",
+              sc.run.endTime, largest, worstCorrection, worstLevel / sc.dp);
+  EXPECT_GT(largest, 0.01 * stroke);  // the controller did act
+  EXPECT_LT(worstCorrection, 0.01 * stroke);
+  EXPECT_LT(worstLevel, 0.1 * sc.dp);
+  expectFluidIntact(fluidReport(gpu));
+}
+
 // Gauges and probes on the GPU (CudaBackend::sample) against GaugeIndex on the same state,
 // downloaded. Both sum the same kernel-weighted terms over the same particles; they differ by
 // the order of the sums, the GPU's 2-ulp division in V = m / rho (~2e-7 of the volume

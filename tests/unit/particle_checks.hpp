@@ -50,7 +50,7 @@ struct FluidReport {
   double volumeChange, volumeBound, time;
 };
 inline FluidReport fluidReport(Simulation& sim) {
-  const FluidAudit a = auditFluid(sim.scene(), sim.freshParticles(), sim.time(), sim.constants().mass);
+  const FluidAudit a = auditFluid(sim.scene(), sim.freshParticles(), sim.solidDisplacements(), sim.constants().mass);
   return {a, a.volume / sim.initialFluidVolume() - 1.0, volumeTolerance(sim), sim.time()};
 }
 

@@ -12,7 +12,7 @@ struct Start {
   Scene scene = readScene(SPHFLUME_SCENES "/dam_break.json");
   GeneratedScene g = generateParticles(scene);
   size_t fluid = 0;  // the first fluid particle
-  FluidAudit audit() const { return auditFluid(scene, g.particles, 0.0, g.constants.mass); }
+  FluidAudit audit() const { return auditFluid(scene, g.particles, std::vector<Point2>(scene.solids.size()), g.constants.mass); }
   Start() {
     while (g.particles.type[fluid] != kParticleFluid) ++fluid;
   }

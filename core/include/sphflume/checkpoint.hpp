@@ -12,7 +12,7 @@
 
 namespace sph {
 
-constexpr unsigned kCheckpointFormatVersion = 2;  // 2: the positions' compensation (posLow)
+constexpr unsigned kCheckpointFormatVersion = 3;  // 2: the positions' compensation (posLow); 3: the absorbing piston's state
 
 struct Checkpoint {
   std::string codeVersion;  // the sph-flume build that wrote it (codeVersion())

@@ -28,9 +28,10 @@ struct FluidAudit {
 // outer particle layer, not merely pressed into the half spacing in front of it.
 bool deepInside(const Shape& s, const Point2& p, double dp);
 
-// ps: as Simulation::freshParticles() hands them back at time t (a particle it lost has NaN
-// coordinates); mass: of one particle.
-FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, double t, double mass);
+// ps: as Simulation::freshParticles() hands them back (a particle it lost has NaN coordinates);
+// displacement: each solid's from its pose at rest then (Simulation::solidDisplacements());
+// mass: of one particle.
+FluidAudit auditFluid(const Scene& sc, const ParticleSet<2>& ps, const std::vector<Point2>& displacement, double mass);
 
 // The bound on the fluid volume's relative change. Mass is constant, so the volume moves only
 // with the mean density, and the linearised Tait equation gives drho / rho0 = p / (rho0 c0^2).

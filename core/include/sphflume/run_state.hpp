@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "absorbing_piston.hpp"
 #include "backend.hpp"
 #include "sample_table.hpp"
 
@@ -25,6 +26,7 @@ struct RunState {
   // The particles in the backend's storage order (its cell order): the CPU backend's cell
   // sort is stable, so the next step's neighbour sums run in the order this one left.
   OrderedParticles<2> particles;
+  AbsorberState absorber;  // the absorbing piston's controller (unused without one)
 };
 
 }  // namespace sph

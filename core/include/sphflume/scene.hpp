@@ -47,7 +47,14 @@ struct Motion {
   std::function<double(double)> x = [](double) { return 0.0; };
   std::function<double(double)> z = [](double) { return 0.0; };
   std::optional<PistonWave> wave;  // set when the motion is a piston wavemaker
+  // The piston absorbs the waves that come back to it (absorbing_piston.hpp); wave only.
+  bool absorbing = false;
 };
+
+// The columns an absorbing piston adds to gauges.csv after the probes: the level at its gauge
+// ("<name>_level", m) and its correction X_c ("<name>_correction", m), a laboratory's record of
+// what the paddle absorbed.
+std::vector<std::string> absorbingPistonColumns(const std::string& solidName);
 
 struct FluidRegion {
   std::string name;

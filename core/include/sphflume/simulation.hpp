@@ -4,10 +4,12 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "absorbing_piston.hpp"
 #include "backend.hpp"
 #include "generate.hpp"
 #include "run_state.hpp"
@@ -89,10 +91,17 @@ class Simulation {
   ParticleSet<2> freshParticles();
   // Pressure from the equation of state for each particle of particles().
   std::vector<float> pressures();
+  // Each solid's displacement from its pose at rest now (the prescribed motion, plus an
+  // absorbing piston's correction), indexed like scene().solids.
+  std::vector<Point2> solidDisplacements() const;
+  // The absorbing piston's controller, or null when the scene has none.
+  const PistonAbsorber* absorber() const { return absorber_ ? &*absorber_ : nullptr; }
 
  private:
   void step(double target);  // one time step, landing on target or the next gauge sample
   void sample();
+  void setUpAbsorber();
+  void guardPistonStroke() const;
   std::vector<PartMotion<2>> motionBetween(double t0, double t1) const;
   [[noreturn]] void fail(const StepMaxima& m);
   std::string raiseSoundSpeed() const;
@@ -114,6 +123,8 @@ class Simulation {
   double dampWall_ = 0.0, sampleWallAtProfileStart_ = 0.0;
   long steps_ = 0;
   SampleTable samples_;
+  std::optional<PistonAbsorber> absorber_;
+  size_t absorberSolid_ = 0;  // index in scene_.solids
 };
 
 // The backend configuration of a scene: physics constants, kernel, grid over the domain and

@@ -1,4 +1,6 @@
 #pragma once
+#include <cstddef>
+#include <limits>
 #include <vector>
 
 // Linear and second-order wave theory for the piston wavemaker (VALIDATION §3).
@@ -13,6 +15,9 @@ double wavenumber(const WaveParameters& w);
 double wavelength(const WaveParameters& w);
 // Biesel's transfer function H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd) for a piston.
 double bieselHeightOverStroke(double kd);
+// The first J evanescent wavenumbers kappa_j of omega^2 = -g kappa tan(kappa d), nu = omega^2 / g:
+// the near field of a wavemaker, decaying as exp(-kappa_j x).
+std::vector<double> evanescentWavenumbers(double nu, double d, int J);
 // Amplitude of the second-order Stokes harmonic (the cos 2 theta term of eta), m.
 double stokesSecondHarmonic(const WaveParameters& w);
 // Miche's breaking limit H/L <= 0.142 tanh kd, and McCowan's H/d <= 0.78.
@@ -60,16 +65,19 @@ enum class WavemakerTheory {
 const char* wavemakerTheoryName(WavemakerTheory t);
 
 // Piston displacement X(t) for a regular wave: a sum of harmonics of omega from the theory,
-// times a cosine ramp over rampTime. heightGain is a laboratory's calibration: the motion is the
+// times an envelope: a cosine ramp up over rampTime and, for a train of finite duration, the
+// same ramp down from duration on (the paddle then stands still at X = 0). heightGain is a laboratory's calibration: the motion is the
 // theory's for the height H x heightGain, so that the flume delivers H where the theory falls
 // short (states/calibrate_wavemaker.py measures it); wave keeps the target H.
 struct PistonWave {
   struct Harmonic {
     double cos = 0.0, sin = 0.0;  // m, the amplitudes of cos(n w t) and sin(n w t) in X(t)
   };
-  PistonWave(const WaveParameters& w, double ramp, WavemakerTheory theory, double heightGain = 1.0);
+  PistonWave(const WaveParameters& w, double ramp, WavemakerTheory theory, double heightGain = 1.0,
+             double duration = std::numeric_limits<double>::infinity());
   WaveParameters wave;
   double rampTime;
+  double duration;  // s from the start to the beginning of the ramp down; infinite: no end
   WavemakerTheory theory;
   double heightGain;
   std::vector<Harmonic> harmonics;  // [n - 1]: the n omega terms, computed once
@@ -78,7 +86,11 @@ struct PistonWave {
 
   double stroke() const;  // S = 2 |first harmonic| (Biesel's H / F(kd) for the Biesel theories), m
   double reach() const;   // the largest |X(t)| once ramped in, m
+  double envelope(double t) const;  // 0 .. 1, the ramps
   double displacement(double t) const;
+  // X(t) of the n-th harmonic alone (n from 1), without the envelope, and its time derivative.
+  double harmonicDisplacement(size_t n, double t) const;
+  double harmonicVelocity(size_t n, double t) const;
 };
 
 }  // namespace sph

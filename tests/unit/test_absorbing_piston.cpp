@@ -1,0 +1,199 @@
+// The absorbing piston (absorbing_piston.hpp): its transfer function against the volume the
+// paddle displaces, the controller in a linear flume of its own, the scene's checks, and the
+// closed lab flume (states/scenes/closed_flume.json) with absorption on and off: a wave train
+// ramped on and off in a tank closed by a wall, whose energy must leave through the paddle.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "particle_checks.hpp"
+#include "sphflume/absorbing_piston.hpp"
+#include "sphflume/resume.hpp"
+#include "sphflume/simulation.hpp"
+#include "sphflume/wave_analysis.hpp"
+
+namespace {
+
+using namespace sph;
+
+const WaveParameters kLabWave{0.06, 1.454, 0.4, 9.81};  // closed_flume.json's wave, kd 1.0
+
+// Incompressibility: the level's in-phase part holds the volume the piston pushes, X d, at
+// every instant: integral_0^inf T(x) dx = F / k (the progressive wave, Abel-summed) + sum_j
+// T_j / kappa_j (the evanescent modes) = d. A wrong sign or normalisation of the near field
+// breaks it by its own size (the near field at the face is 4 % of F here).
+TEST(AbsorbingPiston, NearFieldHoldsTheVolumeThePistonDisplaces) {
+  for (const double kd : {0.3, 1.0, 1.63, 3.0}) {
+    const double d = 0.4, g = 9.81, k = kd / d, omega = std::sqrt(g * k * std::tanh(kd));
+    const double F = bieselHeightOverStroke(kd), nu = omega * omega / g;
+    double volume = F / k;
+    for (double kappa : evanescentWavenumbers(nu, d, 400)) {
+      const double N = 0.5 * d + std::sin(2.0 * kappa * d) / (4.0 * kappa);
+      volume -= nu * std::sin(kappa * d) * std::cos(kappa * d) / (kappa * kappa * kappa * N);
+    }
+    EXPECT_NEAR(volume, d, 1e-5 * d) << "kd " << kd;
+    // paddleLevelTransfer carries the same modes: at the face its velocity part is Biesel's F.
+    const PaddleTransfer atFace = paddleLevelTransfer(omega, d, g, 0.0);
+    EXPECT_NEAR(atFace.withVelocity, F, 1e-12);
+    const PaddleTransfer far = paddleLevelTransfer(omega, d, g, 3.0 * d);  // the near field has died out
+    EXPECT_NEAR(far.inPhase, F * std::sin(k * 3.0 * d), 1e-3 * F) << "kd " << kd;
+  }
+}
+
+// A linear flume for the controller alone: the paddle's level at the gauge is the target wave,
+// plus the arriving wave eta_R with its re-reflection at the face (2 eta_R cos k x_g), plus the
+// correction's own wave, plus a bias of 5 mm (a gauge beside a moving face reads one). The
+// controller must answer with the velocity that makes -eta_R (u = -(omega / F) eta_R) and
+// must not wander on the bias.
+TEST(AbsorbingPiston, ControllerSwallowsTheArrivingWaveAndIgnoresABias) {
+  const PistonWave wave(kLabWave, 2.0 * kLabWave.period, WavemakerTheory::Linear);
+  const double offset = 0.03, dt = 0.01, omega = 2.0 * M_PI / kLabWave.period, bias = 0.005;
+  PistonAbsorber absorber(wave, 0.3, offset, 10.0 * kLabWave.period, dt);
+  const double k = wavenumber(kLabWave), F = bieselHeightOverStroke(k * kLabWave.depth);
+  const PaddleTransfer own = paddleLevelTransfer(omega, kLabWave.depth, kLabWave.gravity, offset);
+  const auto arriving = [&](double t) { return 0.01 * std::cos(omega * t + 0.7); };
+  double worst = 0.0, largestCorrection = 0.0;
+  for (int n = 0; n <= 4000; ++n) {
+    const double t = n * dt, xc = absorber.correction(t);
+    const double level = kLabWave.depth + (n > 0 ? bias : 0.0) + absorber.targetLevel(t) + 2.0 * std::cos(k * offset) * arriving(t) +
+                         own.inPhase * xc + own.withVelocity / omega * absorber.velocity();
+    absorber.measure(t, level);
+    if (t > 20.0) {
+      worst = std::max(worst, std::fabs(absorber.velocity() + omega / F * arriving(t)));
+      largestCorrection = std::max(largestCorrection, std::fabs(absorber.correction(t)));
+    }
+  }
+  const double amplitude = omega / F * 0.01;
+  std::printf("velocity error %.2f %% of the absorbing velocity's amplitude; largest correction %.4f m (the arriving wave's "
+              "stroke %.4f m)\n", 100 * worst / amplitude, largestCorrection, 0.01 / F);
+  // The leak's pull X_c / tau is 1 / (omega tau) = 1.6 % of the velocity; the bias is gone
+  // after one period (the mean over a period is taken out).
+  EXPECT_LT(worst, 0.03 * amplitude);
+  EXPECT_LT(largestCorrection, 1.1 * 0.01 / F);
+}
+
+TEST(AbsorbingPiston, TrainOfFiniteDurationEndsAtRest) {
+  const PistonWave wave(kLabWave, 2.0, WavemakerTheory::Linear, 1.0, 5.0);
+  EXPECT_EQ(wave.envelope(3.0), 1.0);
+  EXPECT_NEAR(wave.envelope(6.0), 0.5, 1e-12);
+  EXPECT_EQ(wave.displacement(7.0), 0.0);
+  EXPECT_EQ(wave.displacement(100.0), 0.0);
+  EXPECT_GT(wave.reach(), 0.99 * 0.5 * wave.stroke());  // the stroke does not depend on the envelope
+}
+
+std::string sceneError(const std::vector<std::string>& sets) {
+  std::vector<Override> o;
+  for (const auto& s : sets) o.push_back(parseOverride(s));
+  try {
+    readScene(SPHFLUME_SCENES "/closed_flume.json", o);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(AbsorbingPiston, SceneChecksNameTheField) {
+  EXPECT_EQ(sceneError({}), "(no error)");
+  EXPECT_NE(sceneError({"solids.1.motion.wave.absorption=1"}).find("'solids.1.motion.wave.absorption' must be true or false"),
+            std::string::npos);
+  EXPECT_NE(sceneError({"solids.1.motion.wave.duration=1"}).find("'solids.1.motion.wave.duration' = 1 s must be at least the ramp"),
+            std::string::npos);
+  EXPECT_NE(sceneError({"gauges.0.name=piston_level"}).find("records the column 'piston_level'"), std::string::npos);
+  // Room for a correction as large as the wave: 2 x 0.0306 m behind the piston.
+  EXPECT_NE(sceneError({"solids.1.box.min=[0.05, 0]", "solids.1.box.max=[0.3, 0.6]", "domain.min=[0.0, 0.0]",
+                        "solids.1.motion.wave.height=0.1"}).find("absorption may need as much again"),
+            std::string::npos);
+}
+
+// Resume stays digit for digit: the controller's state (its correction, velocity and the last
+// period of the arriving wave) travels in the checkpoint.
+TEST(AbsorbingPiston, ResumedRunRepeatsTheUninterruptedOne) {
+  const Scene sc = readScene(SPHFLUME_SCENES "/closed_flume.json", {parseOverride("run.end_time=2")});
+  const BackendChoice one{"cpu", 1};
+  Simulation sim(sc, one);
+  Checkpoint midway;
+  bool taken = false;
+  sim.advanceTo(sc.run.endTime, {}, [&] {
+    if (!taken && sim.time() > 1.5) midway = checkpointOf(sim), taken = true;
+  });
+  ASSERT_TRUE(taken);
+  EXPECT_FALSE(midway.state.absorber.recent.empty());
+  auto resumed = resumeSimulation(midway, checkpointScene(midway), one);
+  resumed->advanceTo(sc.run.endTime);
+  EXPECT_EQ(resumed->samples().rows, sim.samples().rows);
+  EXPECT_NE(sim.absorber()->correction(sim.time()), 0.0);
+}
+
+// The closed flume, absorbing and not. Times: the train runs 5.8 s and ramps down by 8.7 s;
+// the wave needs 2 x 3.0 m / c_g (1.34 m/s) = 4.5 s for a round trip from the face to the wall
+// and back.
+class ClosedFlume : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new Scene(readScene(SPHFLUME_SCENES "/closed_flume.json"));
+    on_ = new Simulation(*scene_, BackendChoice{"auto", 0});
+    on_->advanceTo(scene_->run.endTime);
+    off_ = new Simulation(readScene(SPHFLUME_SCENES "/closed_flume.json", {parseOverride("solids.1.motion.wave.absorption=false")}),
+                          BackendChoice{"auto", 0});
+    off_->advanceTo(scene_->run.endTime);
+  }
+  static void TearDownTestSuite() {
+    delete on_;
+    delete off_;
+    delete scene_;
+  }
+  // The energy left in the tank, as the mean variance of the level over the five gauges.
+  static double energy(const Simulation& sim, double t0, double t1) {
+    const SampleTable& s = sim.samples();
+    double sum = 0.0;
+    for (const char* g : {"g1", "g2", "g3", "g4", "g5"}) {
+      const std::vector<double>& t = s.column(0);
+      const std::vector<double> level = s.column(g);
+      double mean = 0.0, square = 0.0;
+      int n = 0;
+      for (size_t i = 0; i < t.size(); ++i)
+        if (t[i] >= t0 && t[i] <= t1) mean += level[i], square += level[i] * level[i], ++n;
+      mean /= n;
+      sum += square / n - mean * mean;
+    }
+    return sum / 5.0;
+  }
+  static Scene* scene_;
+  static Simulation *on_, *off_;
+  static constexpr double kRoundTrip = 4.5, kStopped = 8.7;  // s
+};
+Scene* ClosedFlume::scene_ = nullptr;
+Simulation* ClosedFlume::on_ = nullptr;
+Simulation* ClosedFlume::off_ = nullptr;
+
+TEST_F(ClosedFlume, EnergyLeftAfterThePaddleStopsFallsTenfold) {
+  const double t0 = kStopped + kRoundTrip, t1 = scene_->run.endTime;
+  const double kept = energy(*off_, t0, t1), left = energy(*on_, t0, t1);
+  std::printf("level variance over %.1f-%.1f s: %.3g m^2 without absorption, %.3g m^2 with (%.0f x less); while the train "
+              "ran (2-8 s): %.3g and %.3g m^2\n", t0, t1, kept, left, kept / left, energy(*off_, 2, 8), energy(*on_, 2, 8));
+  EXPECT_GE(kept / left, 10.0);
+}
+
+// Before the wall's reflection comes back to g1 (x 0.9 m: 5.4 m of travel, 4.0 s), the two runs
+// make the same wave but for the controller's answer to the theory's mismatch at the face.
+TEST_F(ClosedFlume, GeneratedWaveBarelyChangesBeforeTheReflectionReturns) {
+  const SampleTable &a = on_->samples(), &b = off_->samples();
+  const std::vector<double> t = a.column(0), la = a.column("g1"), lb = b.column("g1");
+  double worst = 0.0;
+  for (size_t i = 0; i < t.size() && t[i] < 3.5; ++i) worst = std::max(worst, std::fabs(la[i] - lb[i]));
+  std::printf("g1 before the reflection: largest difference %.2f mm on a wave of %.0f mm\n", 1e3 * worst, 1e3 * kLabWave.height);
+  // The SPH wave at the face lags linear theory by about 7 degrees at this H/dp 3 (the
+  // correction answers that mismatch as if it were arriving): 3.6 % of H measured; a controller
+  // with a wrong sign or gain changes the wave by its own size.
+  EXPECT_LT(worst, 0.05 * kLabWave.height);
+}
+
+TEST_F(ClosedFlume, EveryParticleKeptAndNoWaterBehindThePiston) {
+  expectFluidIntact(fluidReport(*on_));
+  const ParticleSet<2>& ps = on_->particles();
+  const double back = scene_->solids[1].shape.min[0];
+  for (size_t i = 0; i < ps.size(); ++i)
+    if (ps.type[i] == kParticleFluid) ASSERT_GT(ps.pos[i][0], back) << "fluid particle " << i << " got behind the piston";
+}
+
+}  // namespace
