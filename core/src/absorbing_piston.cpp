@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "sphflume/stream_function.hpp"
 
@@ -51,7 +50,7 @@ PaddleTransfer paddleLevelTransfer(double omega, double depth, double gravity, d
 }
 
 PistonAbsorber::PistonAbsorber(const PistonWave& wave, double faceAtRest, double gaugeOffset, double leakTime, double sampleInterval)
-    : wave_(wave), faceAtRest_(faceAtRest), offset_(gaugeOffset), leakTime_(leakTime) {
+    : wave_(wave), faceAtRest_(faceAtRest), offset_(gaugeOffset), leakTime_(leakTime), sampleInterval_(sampleInterval) {
   const WaveParameters& w = wave_.wave;
   omega_ = 2.0 * M_PI / w.period;
   periodSamples_ = std::max<size_t>(1, size_t(std::lround(w.period / sampleInterval)));
@@ -80,6 +79,33 @@ double PistonAbsorber::targetLevel(double t) const {
   return e * (targetWave(omega_ * t - k_ * offset_) + nearField);
 }
 
+// The samples lie sampleInterval apart, the last at t: the least-squares fit of
+// m + a cos wt + b sin wt over the window, evaluated at t without m. Exact for a steady wave
+// and a constant, whatever the window's length (periodSamples_ x sampleInterval is the period
+// only to within half a sample, and a plain Fourier sum over it leaves a trace of the wave at
+// DC, which the gain times the leak time, 30 or so, turns into millimetres of drift).
+double PistonAbsorber::componentAtOmega(double t) const {
+  const std::vector<double>& x = state_.recent;
+  const size_t n = x.size();
+  double M[3][4] = {};  // normal equations of (1, cos, sin), right-hand side in column 3
+  for (size_t i = 0; i < n; ++i) {
+    const double phase = omega_ * (t - double(n - 1 - i) * sampleInterval_);
+    const double f[3] = {1.0, std::cos(phase), std::sin(phase)};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) M[r][c] += f[r] * f[c];
+      M[r][3] += f[r] * x[i];
+    }
+  }
+  for (int p = 0; p < 3; ++p)  // Gauss-Jordan; the matrix is well conditioned over a period
+    for (int r = 0; r < 3; ++r) {
+      if (r == p) continue;
+      const double q = M[r][p] / M[p][p];
+      for (int c = p; c < 4; ++c) M[r][c] -= q * M[p][c];
+    }
+  const double a = M[1][3] / M[1][1], b = M[2][3] / M[2][2];
+  return a * std::cos(omega_ * t) + b * std::sin(omega_ * t);
+}
+
 void PistonAbsorber::measure(double t, double level) {
   const double xc = correction(t);
   state_.correction = xc;
@@ -89,14 +115,12 @@ void PistonAbsorber::measure(double t, double level) {
     return;
   }
   double u = -xc / leakTime_;  // drift control: the paddle creeps back to its nominal path
-  if (std::isfinite(level)) {
-    const double own = correctionTransfer_.inPhase * xc + correctionTransfer_.withVelocity / omega_ * state_.velocity;
-    std::vector<double>& recent = state_.recent;
-    recent.push_back(level - state_.stillLevel - targetLevel(t) - own);
-    if (recent.size() > periodSamples_) recent.erase(recent.begin());
-    const double mean = std::accumulate(recent.begin(), recent.end(), 0.0) / double(recent.size());
-    u -= gain_ * (recent.back() - mean);
-  }
+  const double own = correctionTransfer_.inPhase * xc + correctionTransfer_.withVelocity / omega_ * state_.velocity;
+  std::vector<double>& recent = state_.recent;
+  // A dry gauge (NaN) adds nothing to the window but keeps its spacing.
+  recent.push_back(std::isfinite(level) ? level - state_.stillLevel - targetLevel(t) - own : 0.0);
+  if (recent.size() > periodSamples_) recent.erase(recent.begin());
+  if (recent.size() == periodSamples_) u -= gain_ * componentAtOmega(t);
   state_.velocity = u;
 }
 

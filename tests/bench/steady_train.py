@@ -4,9 +4,12 @@ over the whole waves of a window, with its wave-to-wave scatter, for one or more
 side (issue 37: the absorbing piston against the re-reflecting one).
 
   python3 tests/bench/steady_train.py RUN_DIR... [--from T0] [--to T1] [--target H] [--out STEM]
+                                      [--gauges G1,G2,...] [--empty EMPTY_RUN_DIR [--gauge transmitted]]
 
 Each RUN_DIR holds a run's gauges.csv. Writes STEM.md (the table) and STEM.png (H along the
-flume with the 95 % interval of each gauge's mean) and prints the table."""
+flume with the 95 % interval of each gauge's mean) and prints the table. With --empty, each run
+also gets Kt = H_t / H_empty at --gauge with the 95 % interval that the two means' wave-to-wave
+spreads give (their relative intervals added in quadrature)."""
 import argparse
 import csv
 import math
@@ -39,13 +42,15 @@ def student95(n):
     return table.get(n, 1.96 if n > 20 else math.nan)
 
 
-def gauge_table(run, t0, t1):
+def gauge_table(run, t0, t1, only=None):
     head, data = read_gauges(run)
     t = data[:, 0]
     out = []
     for i, name in enumerate(head[1:], start=1):
         if name.endswith("_level") or name.endswith("_correction"):
             continue  # the absorbing piston's own record
+        if only and name not in only:
+            continue
         H = zero_up_crossing_heights(t, data[:, i], t0, t1)
         n = len(H)
         mean = float(np.mean(H)) if n else math.nan
@@ -61,11 +66,15 @@ def main():
     p.add_argument("--to", dest="t1", type=float, default=72.0)
     p.add_argument("--target", type=float, default=1.5, help="the target wave height (m)")
     p.add_argument("--out", default=None, help="output stem (default: steady_train beside the first run)")
+    p.add_argument("--gauges", default=None, help="comma-separated columns to read (default: all; a scene's probes are pressures)")
+    p.add_argument("--empty", default=None, help="the empty flume's run: Kt of every run against it")
+    p.add_argument("--gauge", default="transmitted", help="the gauge of Kt (default transmitted)")
     a = p.parse_args()
     stem = a.out or os.path.join(os.path.dirname(os.path.abspath(a.runs[0])), "steady_train")
     lines = [f"Zero up-crossing H over {a.t0:g}-{a.t1:g} s (target {a.target:g} m): mean over the window's whole waves, "
              "the wave-to-wave standard deviation and the 95 % interval of the mean.", ""]
-    tables = {run: gauge_table(run, a.t0, a.t1) for run in a.runs}
+    only = a.gauges.split(",") if a.gauges else None
+    tables = {run: gauge_table(run, a.t0, a.t1, only) for run in a.runs}
     for run, rows in tables.items():
         lines += [f"### {os.path.basename(os.path.normpath(run))}", "", "| gauge | waves | H (m) | vs target | sd (m) | 95 % of mean (m) |",
                   "|---|---|---|---|---|---|"]
@@ -75,6 +84,16 @@ def main():
         if means:
             lines += ["", f"spread of the gauges' means: {min(means):.3f}-{max(means):.3f} m "
                       f"({100 * (max(means) - min(means)) / a.target:.1f} % of the target)", ""]
+    if a.empty:
+        empty = {r[0]: r for r in gauge_table(a.empty, a.t0, a.t1)}[a.gauge]
+        lines += [f"### Kt at '{a.gauge}' against {os.path.basename(os.path.normpath(a.empty))} "
+                  f"(H {empty[2]:.3f} ± {empty[4]:.3f} m, {empty[1]} waves)", "", "| run | waves | H_t (m) | Kt | 95 % |", "|---|---|---|---|---|"]
+        for run, rows in tables.items():
+            r = {x[0]: x for x in rows}[a.gauge]
+            kt = r[2] / empty[2]
+            ci = kt * math.hypot(r[4] / r[2], empty[4] / empty[2])
+            lines.append(f"| {os.path.basename(os.path.normpath(run))} | {r[1]} | {r[2]:.3f} ± {r[4]:.3f} | {kt:.3f} | ±{ci:.3f} |")
+        lines.append("")
     text = "\n".join(lines)
     with open(stem + ".md", "w") as f:
         f.write(text + "\n")

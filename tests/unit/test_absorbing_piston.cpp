@@ -53,12 +53,12 @@ TEST(AbsorbingPiston, ControllerSwallowsTheArrivingWaveAndIgnoresABias) {
   const PaddleTransfer own = paddleLevelTransfer(omega, kLabWave.depth, kLabWave.gravity, offset);
   const auto arriving = [&](double t) { return 0.01 * std::cos(omega * t + 0.7); };
   double worst = 0.0, largestCorrection = 0.0;
-  for (int n = 0; n <= 4000; ++n) {
+  for (int n = 0; n <= 6000; ++n) {
     const double t = n * dt, xc = absorber.correction(t);
     const double level = kLabWave.depth + (n > 0 ? bias : 0.0) + absorber.targetLevel(t) + 2.0 * std::cos(k * offset) * arriving(t) +
                          own.inPhase * xc + own.withVelocity / omega * absorber.velocity();
     absorber.measure(t, level);
-    if (t > 20.0) {
+    if (t > 45.0) {  // three leak times: the correction's offset from its start has died out
       worst = std::max(worst, std::fabs(absorber.velocity() + omega / F * arriving(t)));
       largestCorrection = std::max(largestCorrection, std::fabs(absorber.correction(t)));
     }
@@ -66,8 +66,8 @@ TEST(AbsorbingPiston, ControllerSwallowsTheArrivingWaveAndIgnoresABias) {
   const double amplitude = omega / F * 0.01;
   std::printf("velocity error %.2f %% of the absorbing velocity's amplitude; largest correction %.4f m (the arriving wave's "
               "stroke %.4f m)\n", 100 * worst / amplitude, largestCorrection, 0.01 / F);
-  // The leak's pull X_c / tau is 1 / (omega tau) = 1.6 % of the velocity; the bias is gone
-  // after one period (the mean over a period is taken out).
+  // The leak's pull X_c / tau is 1 / (omega tau) = 1.6 % of the velocity; the bias is not at
+  // omega, so the projection over the last period leaves it out.
   EXPECT_LT(worst, 0.03 * amplitude);
   EXPECT_LT(largestCorrection, 1.1 * 0.01 / F);
 }

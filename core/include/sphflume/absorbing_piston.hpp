@@ -10,10 +10,15 @@
 // H/S). The gauge sees eta_R and its re-reflection, 2 eta_R cos(k x_g), on top of what the
 // paddle's own motion makes there: the target wave with the nominal motion's evanescent near
 // field, and the correction's own wave with its near field. Both are subtracted, so the loop
-// has no gain of its own at the sampling rate; only the theory's mismatch is fed back. The
-// arriving wave's mean over the last period is taken out first: it is zero for any wave at
-// omega and its harmonics, and what is left (the level's set-up, a gauge's bias beside the
-// moving face) would otherwise drive the paddle away at the gain's full DC value.
+// has no gain of its own at the sampling rate; only the theory's mismatch is fed back.
+// The controller answers the arriving wave's component at omega alone: its fit by a constant
+// and cos and sin omega t over the last period (unit gain and no phase shift at omega, nothing
+// of the mean, and nearly nothing of the harmonics). What it leaves out is what a
+// linear controller tuned to omega gets wrong: the level's set-up and a gauge's bias beside the
+// moving face (which would drive the paddle away at the gain's full DC value), the steep wave's
+// bound harmonics that linear transfer does not predict, and short waves, for which the gain
+// omega / F and the own wave's transfer are both wrong (broadband, the loop fed them back until
+// they grew: flume_empty at dp 0.05 after 44 s, NOTES_WAVES 2026-12-25).
 #include <limits>
 #include <vector>
 
@@ -37,7 +42,7 @@ struct AbsorberState {
   double correction = 0.0;  // X_c at lastSample, m
   double velocity = 0.0;    // dX_c/dt until the next sample, m/s
   double lastSample = 0.0;  // s
-  std::vector<double> recent;  // the arriving wave over the last period, oldest first (m)
+  std::vector<double> recent;  // the arriving signal over the last period, oldest first (m), the last at lastSample
 };
 
 class PistonAbsorber {
@@ -65,11 +70,13 @@ class PistonAbsorber {
 
  private:
   double targetWave(double phase) const;  // the target wave's level at phase omega t - k x
+  double componentAtOmega(double t) const;  // of the arriving signal over the last period, at t
 
   PistonWave wave_;
   double faceAtRest_, offset_, leakTime_;
   double omega_, k_, gain_;             // gain_: omega / (F 2 cos k x_g)
   size_t periodSamples_;                // samples in one period
+  double sampleInterval_;
   std::vector<double> evanescent_;      // per paddle harmonic: its near field at the gauge (inPhase minus the progressive part)
   PaddleTransfer correctionTransfer_;   // the correction's own level at the gauge, at omega
   std::vector<double> waveTable_;       // the stream-function wave's level over one period (theories that make one)
