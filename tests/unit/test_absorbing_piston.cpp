@@ -124,60 +124,78 @@ TEST(AbsorbingPiston, ResumedRunRepeatsTheUninterruptedOne) {
   EXPECT_NE(sim.absorber()->correction(sim.time()), 0.0);
 }
 
+// The energy left in a tank, as the mean variance of the level over the closed flume's five gauges.
+double tankEnergy(const Simulation& sim, double t0, double t1) {
+  const SampleTable& s = sim.samples();
+  double sum = 0.0;
+  for (const char* g : {"g1", "g2", "g3", "g4", "g5"}) {
+    const std::vector<double>& t = s.column(0);
+    const std::vector<double> level = s.column(g);
+    double mean = 0.0, square = 0.0;
+    int n = 0;
+    for (size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= t0 && t[i] <= t1) mean += level[i], square += level[i] * level[i], ++n;
+    mean /= n;
+    sum += square / n - mean * mean;
+  }
+  return sum / 5.0;
+}
+
+std::vector<Override> withoutAbsorption(std::vector<Override> sets) {
+  sets.push_back(parseOverride("solids.1.motion.wave.absorption=false"));
+  return sets;
+}
+
+// The closed flume run absorbing and not, with the same overrides.
+struct AbsorbingAndNot {
+  explicit AbsorbingAndNot(const std::vector<Override>& sets)
+      : scene(readScene(SPHFLUME_SCENES "/closed_flume.json", sets)),
+        on(scene, BackendChoice{"auto", 0}),
+        off(readScene(SPHFLUME_SCENES "/closed_flume.json", withoutAbsorption(sets)), BackendChoice{"auto", 0}) {
+    on.advanceTo(scene.run.endTime);
+    off.advanceTo(scene.run.endTime);
+  }
+  Scene scene;
+  Simulation on, off;
+};
+
 // The closed flume, absorbing and not. Times: the train runs 5.8 s and ramps down by 8.7 s;
 // the wave needs 2 x 3.0 m / c_g (1.34 m/s) = 4.5 s for a round trip from the face to the wall
 // and back.
 class ClosedFlume : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    scene_ = new Scene(readScene(SPHFLUME_SCENES "/closed_flume.json"));
-    on_ = new Simulation(*scene_, BackendChoice{"auto", 0});
-    on_->advanceTo(scene_->run.endTime);
-    off_ = new Simulation(readScene(SPHFLUME_SCENES "/closed_flume.json", {parseOverride("solids.1.motion.wave.absorption=false")}),
-                          BackendChoice{"auto", 0});
-    off_->advanceTo(scene_->run.endTime);
-  }
-  static void TearDownTestSuite() {
-    delete on_;
-    delete off_;
-    delete scene_;
-  }
-  // The energy left in the tank, as the mean variance of the level over the five gauges.
-  static double energy(const Simulation& sim, double t0, double t1) {
-    const SampleTable& s = sim.samples();
-    double sum = 0.0;
-    for (const char* g : {"g1", "g2", "g3", "g4", "g5"}) {
-      const std::vector<double>& t = s.column(0);
-      const std::vector<double> level = s.column(g);
-      double mean = 0.0, square = 0.0;
-      int n = 0;
-      for (size_t i = 0; i < t.size(); ++i)
-        if (t[i] >= t0 && t[i] <= t1) mean += level[i], square += level[i] * level[i], ++n;
-      mean /= n;
-      sum += square / n - mean * mean;
-    }
-    return sum / 5.0;
-  }
-  static Scene* scene_;
-  static Simulation *on_, *off_;
+  static void SetUpTestSuite() { runs_ = new AbsorbingAndNot({}); }
+  static void TearDownTestSuite() { delete runs_; }
+  static AbsorbingAndNot* runs_;
   static constexpr double kRoundTrip = 4.5, kStopped = 8.7;  // s
 };
-Scene* ClosedFlume::scene_ = nullptr;
-Simulation* ClosedFlume::on_ = nullptr;
-Simulation* ClosedFlume::off_ = nullptr;
+AbsorbingAndNot* ClosedFlume::runs_ = nullptr;
 
 TEST_F(ClosedFlume, EnergyLeftAfterThePaddleStopsFallsTenfold) {
-  const double t0 = kStopped + kRoundTrip, t1 = scene_->run.endTime;
-  const double kept = energy(*off_, t0, t1), left = energy(*on_, t0, t1);
+  const double t0 = kStopped + kRoundTrip, t1 = runs_->scene.run.endTime;
+  const double kept = tankEnergy(runs_->off, t0, t1), left = tankEnergy(runs_->on, t0, t1);
   std::printf("level variance over %.1f-%.1f s: %.3g m^2 without absorption, %.3g m^2 with (%.0f x less); while the train "
-              "ran (2-8 s): %.3g and %.3g m^2\n", t0, t1, kept, left, kept / left, energy(*off_, 2, 8), energy(*on_, 2, 8));
+              "ran (2-8 s): %.3g and %.3g m^2\n", t0, t1, kept, left, kept / left, tankEnergy(runs_->off, 2, 8),
+              tankEnergy(runs_->on, 2, 8));
   EXPECT_GE(kept / left, 10.0);
+}
+
+// A steep wave (H/L 0.052, order 2, H/dp 6.5), where a linear controller is known to struggle:
+// its bound harmonics are not in the linear transfer, and the fit at omega leaves them out.
+TEST(ClosedFlumeSteep, EnergyLeftAfterThePaddleStopsFallsTenfold) {
+  AbsorbingAndNot runs({parseOverride("solids.1.motion.wave.height=0.13"), parseOverride("solids.1.motion.wave.order=2")});
+  const double t0 = 8.7 + 4.5, t1 = runs.scene.run.endTime;
+  const double kept = tankEnergy(runs.off, t0, t1), left = tankEnergy(runs.on, t0, t1);
+  std::printf("H/L 0.052: level variance over %.1f-%.1f s: %.3g m^2 without absorption, %.3g m^2 with (%.1f x less)\n", t0, t1, kept,
+              left, kept / left);
+  EXPECT_GE(kept / left, 10.0);
+  expectFluidIntact(fluidReport(runs.on));
 }
 
 // Before the wall's reflection comes back to g1 (x 0.9 m: 5.4 m of travel, 4.0 s), the two runs
 // make the same wave but for the controller's answer to the theory's mismatch at the face.
 TEST_F(ClosedFlume, GeneratedWaveBarelyChangesBeforeTheReflectionReturns) {
-  const SampleTable &a = on_->samples(), &b = off_->samples();
+  const SampleTable &a = runs_->on.samples(), &b = runs_->off.samples();
   const std::vector<double> t = a.column(0), la = a.column("g1"), lb = b.column("g1");
   double worst = 0.0;
   for (size_t i = 0; i < t.size() && t[i] < 3.5; ++i) worst = std::max(worst, std::fabs(la[i] - lb[i]));
@@ -189,9 +207,9 @@ TEST_F(ClosedFlume, GeneratedWaveBarelyChangesBeforeTheReflectionReturns) {
 }
 
 TEST_F(ClosedFlume, EveryParticleKeptAndNoWaterBehindThePiston) {
-  expectFluidIntact(fluidReport(*on_));
-  const ParticleSet<2>& ps = on_->particles();
-  const double back = scene_->solids[1].shape.min[0];
+  expectFluidIntact(fluidReport(runs_->on));
+  const ParticleSet<2>& ps = runs_->on.particles();
+  const double back = runs_->scene.solids[1].shape.min[0];
   for (size_t i = 0; i < ps.size(); ++i)
     if (ps.type[i] == kParticleFluid) ASSERT_GT(ps.pos[i][0], back) << "fluid particle " << i << " got behind the piston";
 }
