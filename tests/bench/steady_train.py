@@ -106,11 +106,14 @@ def main():
         print("matplotlib missing: no plot", file=sys.stderr)
         return
     fig, ax = plt.subplots(figsize=(8, 4))
+    names = []  # every run's gauges on one axis, in the order they first appear
+    for rows in tables.values():
+        names += [r[0] for r in rows if r[0] not in names]
     for run, rows in tables.items():
-        x = list(range(len(rows)))
+        x = [names.index(r[0]) for r in rows]
         ax.errorbar(x, [r[2] for r in rows], yerr=[r[4] for r in rows], capsize=3, marker="o",
                     label=os.path.basename(os.path.normpath(run)))
-        ax.set_xticks(x, [r[0] for r in rows])
+    ax.set_xticks(list(range(len(names))), names)
     ax.axhline(a.target, color="k", lw=0.8, ls="--", label="target")
     ax.axhspan(0.98 * a.target, 1.02 * a.target, color="0.9", label="±2 %")
     ax.set_ylabel("zero up-crossing H (m)")
