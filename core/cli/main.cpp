@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -149,6 +150,12 @@ int check(const sph::Scene& sc) {
               << sph::micheLimitHeight(w.wave) / L << "), stroke S " << w.stroke() << " m (Biesel's H/S "
               << sph::bieselHeightOverStroke(kd) << ": " << w.wave.height / sph::bieselHeightOverStroke(kd) << " m), "
               << sph::wavemakerTheoryName(w.theory) << ", H/dp " << w.wave.height / sc.dp << "\n";
+    if (s.motion->absorbing)
+      std::cout << "    absorbing: reads the level " << 2.0 * k.h << " m in front of its face every " << sc.run.gaugeInterval
+                << " s and answers the wave arriving at omega (from one period on), correction relaxing over "
+                << 10.0 * w.wave.period << " s; columns " << s.name << "_level, " << s.name << "_correction\n";
+    if (w.duration < std::numeric_limits<double>::infinity())
+      std::cout << "    the train runs " << w.duration << " s, then ramps down over " << w.rampTime << " s\n";
     if (w.heightGain != 1.0) {
       const auto precision = std::cout.precision(6);  // a calibrated gain carries four decimals
       std::cout << "    height_gain " << w.heightGain << ": the motion is the theory's for H " << w.generated().height

@@ -81,6 +81,20 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="AbsorbingPiston" command="SetAbsorbingPiston" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="as the scene says"/>
+          <Entry value="1" text="absorbing"/>
+          <Entry value="2" text="re-reflecting"/>
+        </EnumerationDomain>
+        <Documentation>
+          The piston wavemaker: as the scene's motion.wave.absorption says; absorbing (it swallows
+          the waves a structure sends back, as a river does, so that a long run holds a steady
+          train; the Gauges table gets its level and correction columns); or re-reflecting (the
+          seed's protocol: what comes back is reflected again). Applied after Overrides.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="Threads" command="SetThreads" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>

@@ -337,6 +337,7 @@ vtkSPHFlumeSource::vtkSPHFlumeSource()
   , EndTime(0.0)
   , OutputInterval(0.0)
   , Backend(BACKEND_AUTO)
+  , AbsorbingPiston(ABSORBING_AS_SCENE)
   , Threads(0)
   , FrameMemoryBudget(1024.0)
   , Internal(new Internals)
@@ -457,6 +458,20 @@ int vtkSPHFlumeSource::RequestInformation(
       key << o.path << '=' << o.value << '\n';
     }
     scene = sph::readScene(this->SceneFile, overrides);
+    if (this->AbsorbingPiston != ABSORBING_AS_SCENE)
+    {
+      // The pistons are known only once the scene is read: switch each, then read it again.
+      const char* on = this->AbsorbingPiston == ABSORBING_ON ? "true" : "false";
+      for (size_t s = 0; s < scene.solids.size(); ++s)
+      {
+        if (scene.solids[s].motion && scene.solids[s].motion->wave)
+        {
+          overrides.push_back({ "solids." + std::to_string(s) + ".motion.wave.absorption", on });
+          key << overrides.back().path << '=' << on << '\n';
+        }
+      }
+      scene = sph::readScene(this->SceneFile, overrides);
+    }
   }
   catch (const std::exception& e)
   {
@@ -677,6 +692,7 @@ void vtkSPHFlumeSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EndTime: " << this->EndTime << "\n";
   os << indent << "OutputInterval: " << this->OutputInterval << "\n";
   os << indent << "Backend: " << backendName(this->Backend) << "\n";
+  os << indent << "AbsorbingPiston: " << this->AbsorbingPiston << "\n";
   os << indent << "Threads: " << this->Threads << "\n";
   os << indent << "FrameMemoryBudget: " << this->FrameMemoryBudget << " MB\n";
   for (const std::string& o : this->Internal->Overrides)

@@ -109,6 +109,22 @@ public:
 
   ///@{
   /**
+   * The piston wavemaker: ABSORBING_AS_SCENE (the scene's motion.wave.absorption),
+   * ABSORBING_ON (it absorbs the waves that come back to it) or ABSORBING_OFF (it re-reflects
+   * them, the seed's protocol). Applied after Overrides, to every piston wavemaker.
+   */
+  enum AbsorbingPistonMode
+  {
+    ABSORBING_AS_SCENE = 0,
+    ABSORBING_ON = 1,
+    ABSORBING_OFF = 2
+  };
+  vtkSetClampMacro(AbsorbingPiston, int, ABSORBING_AS_SCENE, ABSORBING_OFF);
+  vtkGetMacro(AbsorbingPiston, int);
+  ///@}
+
+  ///@{
+  /**
    * CPU threads for the CPU backend; 0 uses all.
    */
   vtkSetClampMacro(Threads, int, 0, VTK_INT_MAX);
@@ -167,6 +183,7 @@ protected:
   double EndTime;
   double OutputInterval;
   int Backend;
+  int AbsorbingPiston;
   int Threads;
   double FrameMemoryBudget;
 
