@@ -30,7 +30,7 @@ target_compile_definitions(sphflume_unit_tests PRIVATE SPHFLUME_SCENES="${PROJEC
                                                       SPHFLUME_SOURCE="${PROJECT_SOURCE_DIR}")
 # One CTest test per suite, so a suite's expensive run (a settled tank, a dam break) is
 # simulated once and shared by its checks.
-foreach(suite AbsorbingPiston ClosedFlume ClosedFlumeSteep FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory StreamFunction WaveAnalysis WaveFlume Instability Gauges
+foreach(suite AbsorbingPiston AbsorberReflection ClosedFlume ClosedFlumeSteep FluidAudit SceneFuzz Kernels EquationOfState CellList Expression SceneErrors Hydrostatic DamBreak WaveTheory StreamFunction WaveAnalysis WaveFlume Instability Gauges
               PlatesDamBreak PlatesDamBreakFlumeScheme PlatesDamBreakKernelCorrection NearBreakingWaveOnPlates WallImpact LongSloshing SloshingPeriod
               StandingWave ModifiedBoundary Checkpoint PlateForces RiemannPressure KernelCorrection WallPairs CompensatedPositions)
   add_test(NAME ${suite} COMMAND sphflume_unit_tests --gtest_filter=${suite}.*)

@@ -312,7 +312,10 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
     if (m.has("x") || m.has("z")) m.fail("wave", "and formulas x/z are both given; keep one");
     FieldReader w(m.raw("wave"), m.at("wave"));
     WaveParameters wave;
-    wave.height = w.positive("height");
+    motion->absorbing = w.boolean("absorption", false);
+    // Height 0 is a paddle that only absorbs (the wave period tunes it).
+    wave.height = motion->absorbing ? w.number("height") : w.positive("height");
+    if (wave.height < 0.0) w.fail("height", "must not be negative, got " + fmt(wave.height));
     wave.period = w.positive("period");
     wave.depth = w.positive("depth");
     wave.gravity = sc.physics.gravity;
@@ -321,6 +324,8 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
     const bool streamFunction = w.choice("theory", "biesel", {"biesel", "stream_function"}) == "stream_function";
     if (streamFunction && w.has("order")) w.fail("order", "applies to theory 'biesel' only; stream_function is nonlinear to all orders");
     if (!streamFunction && w.has("second_harmonic")) w.fail("second_harmonic", "applies to theory 'stream_function' only");
+    if (streamFunction && wave.height == 0.0)
+      w.fail("height", "= 0 (a paddle that only absorbs) needs theory 'biesel': there is no stream-function wave of height 0");
     const int order =
         int(w.inRange("order", 1, 1, 2, "1: linear (Biesel), 2: with the second-order motion that cancels the free second harmonic"));
     const bool adHocSecond = w.choice("second_harmonic", "wavemaker_theory", {"wavemaker_theory", "ad_hoc"}) == "ad_hoc";
@@ -335,7 +340,6 @@ std::shared_ptr<Motion> readMotion(FieldReader& solid, Scene& sc, const Solid& s
     if (!(duration >= rampTime))
       w.fail("duration", "= " + fmt(duration) + " s must be at least the ramp (" + fmt(rampTime) +
                              " s): the train runs for duration, then ramps down over the ramp; omit it for a train without end");
-    motion->absorbing = w.boolean("absorption", false);
     if (motion->absorbing && s.shape.kind != Shape::Kind::Box)
       w.fail("absorption", "needs a piston that is a box (its face at box.max[0], the water in front of it)");
     const PistonWave pw = [&] {

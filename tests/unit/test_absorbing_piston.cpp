@@ -99,6 +99,16 @@ TEST(AbsorbingPiston, SceneChecksNameTheField) {
   EXPECT_NE(sceneError({"solids.1.motion.wave.duration=1"}).find("'solids.1.motion.wave.duration' = 1 s must be at least the ramp"),
             std::string::npos);
   EXPECT_NE(sceneError({"gauges.0.name=piston_level"}).find("records the column 'piston_level'"), std::string::npos);
+  // Height 0 is a paddle that only absorbs; without absorption it makes nothing and is refused.
+  EXPECT_EQ(sceneError({"solids.1.motion.wave.height=0"}), "(no error)");
+  EXPECT_NE(sceneError({"solids.1.motion.wave.height=0", "solids.1.motion.wave.absorption=false"}).find("must be positive, got 0"),
+            std::string::npos);
+  try {
+    readScene(SPHFLUME_SOURCE "/tests/unit/scenes/absorber_reflection.json", {parseOverride("solids.1.motion.wave.theory=stream_function")});
+    ADD_FAILURE() << "a stream-function paddle of height 0 was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs theory 'biesel'"), std::string::npos) << e.what();
+  }
   // Room for a correction as large as the wave: 2 x 0.0306 m behind the piston.
   EXPECT_NE(sceneError({"solids.1.box.min=[0.05, 0]", "solids.1.box.max=[0.3, 0.6]", "domain.min=[0.0, 0.0]",
                         "solids.1.motion.wave.height=0.1"}).find("absorption may need as much again"),
@@ -212,6 +222,35 @@ TEST_F(ClosedFlume, EveryParticleKeptAndNoWaterBehindThePiston) {
   const double back = runs_->scene.solids[1].shape.min[0];
   for (size_t i = 0; i < ps.size(); ++i)
     if (ps.type[i] == kParticleFluid) ASSERT_GT(ps.pos[i][0], back) << "fluid particle " << i << " got behind the piston";
+}
+
+}  // namespace
+
+namespace {
+
+// A wave made elsewhere: a paddle at the far end of a 3 m tank (a formula motion, H 0.04 m at
+// the absorber's period) sends it towards a piston that only absorbs (height 0). In the steady
+// state two waves cross the gauges, the paddle's towards the absorber and what the absorber
+// re-reflects; Mansard & Funke separate them (x mirrored: the "incident" wave is the one going
+// towards the absorber, at smaller x). The same tank with a fixed wall instead of the absorber
+// reads 1.24 (a resonant tank, not a stationary pair of waves; 2026-12-25), with it 0.084.
+TEST(AbsorberReflection, ReReflectsUnderTenPercentAtItsFrequency) {
+  const Scene sc = readScene(SPHFLUME_SOURCE "/tests/unit/scenes/absorber_reflection.json");
+  Simulation sim(sc, BackendChoice{"auto", 0});
+  sim.advanceTo(sc.run.endTime);
+  const SampleTable& t = sim.samples();
+  std::vector<std::vector<double>> levels;
+  std::vector<double> x;
+  for (const char* g : {"m3", "m2", "m1"})
+    for (const Gauge& gauge : sc.gauges)
+      if (gauge.name == g) levels.push_back(t.column(g)), x.push_back(-gauge.x);
+  const WaveParameters& w = sc.solids[1].motion->wave->wave;
+  const ReflectionAnalysis r = separateIncidentReflected(t.column(0), levels, x, wavenumber(w), w.period, 8.0, sc.run.endTime);
+  std::printf("towards the absorber %.4f m, back from it %.4f m: R %.3f\n", 2 * r.incidentAmplitude, 2 * r.reflectedAmplitude,
+              r.coefficient);
+  EXPECT_GT(r.incidentAmplitude, 0.01);  // the paddle's wave arrives (H 0.04 m)
+  EXPECT_LT(r.coefficient, 0.10);
+  expectFluidIntact(fluidReport(sim));
 }
 
 }  // namespace
