@@ -65,10 +65,24 @@ struct Args {
   double checkpointEvery = -1;  // run, resume: simulated seconds between checkpoints (< 0: not given)
   double endTime = 0.0;         // resume: a new end time (0: the scene's)
   double from = 0.0, to = 0.0;  // analyze: time window (to <= from: all samples)
+  bool fromGiven = false, toGiven = false;  // both given: the window must not be empty
   std::string reflection, sceneForAnalysis;  // analyze: three gauge names, the scene they are in
   std::string harmonics;                     // analyze: three or more gauge names for the bound/free split
   bool plateForces = false;                  // analyze: forces on the scene's breakwater rows
 };
+
+// A flag's number, or a message that names the flag and what it got (not std::stod's "stod").
+double numberOf(const std::string& flag, const std::string& value) {
+  size_t used = 0;
+  double d = 0.0;
+  try {
+    d = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != value.size() || !std::isfinite(d)) throw std::invalid_argument(flag + " needs a number, got '" + value + "'");
+  return d;
+}
 
 Args parseArgs(int argc, char** argv) {
   Args a;
@@ -99,17 +113,21 @@ Args parseArgs(int argc, char** argv) {
       a.backend.request = value;
       a.backendGiven = true;
     } else if (flag == "--threads" && runs) {
-      a.backend.threads = std::stoi(value);
+      const double threads = numberOf(flag, value);
+      if (threads != std::floor(threads) || threads < 0 || threads > 4096)
+        throw std::invalid_argument("--threads needs a whole number of threads 0..4096 (0: all cores), got " + value);
+      a.backend.threads = int(threads);
     } else if (flag == "--out" && a.command == "run") {
       a.out = value;
     } else if (flag == "--checkpoint-every" && runs) {
-      a.checkpointEvery = std::stod(value);
+      a.checkpointEvery = numberOf(flag, value);
       if (!(a.checkpointEvery >= 0)) throw std::invalid_argument("--checkpoint-every needs simulated seconds >= 0, got " + value);
     } else if (flag == "--end-time" && a.command == "resume") {
-      a.endTime = std::stod(value);
+      a.endTime = numberOf(flag, value);
       if (!(a.endTime > 0)) throw std::invalid_argument("--end-time needs a time > 0 s, got " + value);
     } else if ((flag == "--from" || flag == "--to") && a.command == "analyze") {
-      (flag == "--from" ? a.from : a.to) = std::stod(value);
+      (flag == "--from" ? a.from : a.to) = numberOf(flag, value);
+      (flag == "--from" ? a.fromGiven : a.toGiven) = true;
     } else if (flag == "--reflection" && a.command == "analyze") {
       a.reflection = value;
     } else if (flag == "--harmonics" && a.command == "analyze") {
@@ -120,6 +138,8 @@ Args parseArgs(int argc, char** argv) {
       throw std::invalid_argument("unknown option '" + flag + "' for " + a.command);
     }
   }
+  if (a.fromGiven && a.toGiven && !(a.to > a.from))
+    throw std::invalid_argument("--to (" + std::to_string(a.to) + " s) must be after --from (" + std::to_string(a.from) + " s)");
   return a;
 }
 
@@ -550,6 +570,10 @@ int analyze(const Args& a) {
 
 int main(int argc, char** argv) {
   Args a;
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::cout << kUsageText;
+    return kOk;
+  }
   try {
     a = parseArgs(argc, argv);
   } catch (const std::exception& e) {

@@ -16,6 +16,9 @@ expect() {  # expect CODE MESSAGE-FRAGMENT -- command...
   fi
 }
 expect 2 "usage:" -- "$sphflume"
+expect 0 "usage:" -- "$sphflume" --help
+expect 2 "--threads needs a number, got 'many'" -- "$sphflume" run "$scenes/dam_break.json" --threads many --out "$tmp/t"
+expect 2 "--threads needs a whole number of threads 0..4096" -- "$sphflume" run "$scenes/dam_break.json" --threads 99999999999 --out "$tmp/t"
 expect 2 "unknown command 'fly'" -- "$sphflume" fly "$scenes/dam_break.json"
 expect 2 "cannot be opened" -- "$sphflume" check /no/such.json
 expect 2 "did you mean 'kernel'" -- "$sphflume" check "$scenes/dam_break.json" --set physics.kernal=cubic
@@ -59,6 +62,8 @@ ok = ok and no_peak
 sys.exit(0 if ok else 1)
 PY
 expect 2 "needs --scene" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --plate-forces
+expect 2 "--to (1.000000 s) must be after --from (5.000000 s)" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --from 5 --to 1
+expect 2 "--from needs a number, got '5s'" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --from 5s
 expect 2 "has no breakwater with face probes" -- "$sphflume" analyze "$tmp/bw/gauges.csv" --scene "$scenes/flume_empty.json" --plate-forces
 # SIGTERM (a batch system's time limit) ends the run with what it computed written out.
 # The run is far longer than the test waits, and the signal goes only once it reports progress,
