@@ -18,7 +18,7 @@
 // moving face (which would drive the paddle away at the gain's full DC value), the steep wave's
 // bound harmonics that linear transfer does not predict, and short waves, for which the gain
 // omega / F and the own wave's transfer are both wrong (broadband, the loop fed them back until
-// they grew: flume_empty at dp 0.05 after 44 s, NOTES_WAVES 2026-12-25).
+// they grew: flume_empty at dp 0.05 after 44 s, NOTES_WAVES 2026-12-25 (2)).
 #include <limits>
 #include <vector>
 
