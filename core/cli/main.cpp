@@ -18,6 +18,7 @@
 #include "checkpointer.hpp"
 #include "fault_injection.hpp"
 #include "outcome.hpp"
+#include "sphflume/absorbing_piston.hpp"
 #include "sphflume/resume.hpp"
 #include "sphflume/fluid_audit.hpp"
 #include "sphflume/frame_writer.hpp"
@@ -171,9 +172,9 @@ int check(const sph::Scene& sc) {
               << sph::bieselHeightOverStroke(kd) << ": " << w.wave.height / sph::bieselHeightOverStroke(kd) << " m), "
               << sph::wavemakerTheoryName(w.theory) << ", H/dp " << w.wave.height / sc.dp << "\n";
     if (s.motion->absorbing)
-      std::cout << "    absorbing: reads the level " << 2.0 * k.h << " m in front of its face every " << sc.run.gaugeInterval
-                << " s and answers the wave arriving at omega (from one period on), correction relaxing over "
-                << 10.0 * w.wave.period << " s; columns " << s.name << "_level, " << s.name << "_correction\n";
+      std::cout << "    absorbing: reads the level " << sph::absorberGaugeOffset(k.h) << " m in front of its face every "
+                << sc.run.gaugeInterval << " s and answers the wave arriving at omega (from one period on), correction relaxing over "
+                << sph::absorberLeakTime(w.wave.period) << " s; columns " << s.name << "_level, " << s.name << "_correction\n";
     if (w.duration < std::numeric_limits<double>::infinity())
       std::cout << "    the train runs " << w.duration << " s, then ramps down over " << w.rampTime << " s\n";
     if (w.heightGain != 1.0) {

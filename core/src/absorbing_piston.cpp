@@ -62,12 +62,12 @@ PistonAbsorber::PistonAbsorber(const PistonWave& wave, double faceAtRest, double
     const PaddleTransfer t = n == 1 ? correctionTransfer_ : paddleLevelTransfer(rate, w.depth, w.gravity, offset_);
     evanescent_.push_back(t.inPhase - bieselHeightOverStroke(kn * w.depth) * std::sin(kn * offset_));
   }
-  waveTable_ = targetHarmonics(wave_, k_);
+  targetHarmonics_ = targetHarmonics(wave_, k_);
 }
 
 double PistonAbsorber::targetWave(double phase) const {
   double eta = 0.0;
-  for (size_t j = 0; j < waveTable_.size(); ++j) eta += waveTable_[j] * std::cos(double(j + 1) * phase);
+  for (size_t j = 0; j < targetHarmonics_.size(); ++j) eta += targetHarmonics_[j] * std::cos(double(j + 1) * phase);
   return eta;
 }
 

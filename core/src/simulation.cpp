@@ -105,9 +105,6 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   samples_.columns.push_back("time");
   for (const Gauge& g : scene_.gauges) samples_.columns.push_back(g.name);
   for (const Probe& p : scene_.probes) samples_.columns.push_back(p.name);
-  for (const Solid& s : scene_.solids)
-    if (s.motion && s.motion->absorbing)
-      for (const std::string& c : absorbingPistonColumns(s.name)) samples_.columns.push_back(c);
   for (const Gauge& g : scene_.gauges) samplePoints_.gaugeX.push_back(g.x);
   samplePoints_.zMin = config_.grid.origin[1];
   samplePoints_.zMax = scene_.domainMax[1];
@@ -116,16 +113,16 @@ Simulation::Simulation(const Scene& scene, const BackendChoice& choice) : scene_
   sample();
 }
 
-// The level is read 2h in front of the face: the nearest line whose kernel sum holds water
-// only, and where the wave lags the face by just k 2h (2 degrees in the seed's flume). Drift
-// control over ten periods: slower than any wave, faster than the mean level's creep.
+// The scene's absorbing piston (at most one), and its columns after the probes.
 void Simulation::setUpAbsorber() {
   for (size_t s = 0; s < scene_.solids.size(); ++s) {
-    const Motion* mo = scene_.solids[s].motion.get();
-    if (!mo || !mo->absorbing) continue;
-    const PistonWave& wave = *mo->wave;
-    absorber_.emplace(wave, scene_.solids[s].shape.max[0], 2.0 * constants_.h, 10.0 * wave.wave.period, scene_.run.gaugeInterval);
+    const Solid& piston = scene_.solids[s];
+    if (!piston.motion || !piston.motion->absorbing) continue;
+    const PistonWave& wave = *piston.motion->wave;
+    absorber_.emplace(wave, piston.shape.max[0], absorberGaugeOffset(constants_.h), absorberLeakTime(wave.wave.period),
+                      scene_.run.gaugeInterval);
     absorberSolid_ = s;
+    for (const std::string& c : absorbingPistonColumns(piston.name)) samples_.columns.push_back(c);
   }
 }
 

@@ -117,11 +117,7 @@ double PistonWave::stroke() const { return 2.0 * std::hypot(harmonics[0].cos, ha
 
 double PistonWave::reach() const {
   double largest = 0.0;
-  for (int i = 0; i < 720; ++i) {
-    double x = 0.0;
-    for (size_t n = 1; n <= harmonics.size(); ++n) x += harmonicDisplacement(n, wave.period * i / 720.0);
-    largest = std::max(largest, std::fabs(x));
-  }
+  for (int i = 0; i < 720; ++i) largest = std::max(largest, std::fabs(steady(wave.period * i / 720.0)));
   return largest;
 }
 
@@ -136,17 +132,15 @@ double PistonWave::harmonicDisplacement(size_t n, double t) const {
   return harmonics[n - 1].cos * std::cos(arg) + harmonics[n - 1].sin * std::sin(arg);
 }
 
-double PistonWave::harmonicVelocity(size_t n, double t) const {
-  const double rate = double(n) * 2.0 * M_PI / wave.period, arg = rate * t;
-  return rate * (harmonics[n - 1].sin * std::cos(arg) - harmonics[n - 1].cos * std::sin(arg));
+double PistonWave::steady(double t) const {
+  double x = 0.0;
+  for (size_t n = 1; n <= harmonics.size(); ++n) x += harmonicDisplacement(n, t);
+  return x;
 }
 
 double PistonWave::displacement(double t) const {
   const double e = envelope(t);
-  if (e == 0.0) return 0.0;
-  double x = 0.0;
-  for (size_t n = 1; n <= harmonics.size(); ++n) x += harmonicDisplacement(n, t);
-  return e * x;
+  return e == 0.0 ? 0.0 : e * steady(t);
 }
 
 namespace {

@@ -45,6 +45,13 @@ struct AbsorberState {
   std::vector<double> recent;  // the arriving signal over the last period, oldest first (m), the last at lastSample
 };
 
+// The scene's absorbing piston reads the level 2h in front of its face: the nearest line whose
+// kernel sum holds water only, where the wave lags the face by just k 2h (2 degrees in the
+// seed's flume). Its drift control acts over ten periods: slower than any wave, faster than
+// the mean level's creep. (Simulation sets the piston up with these; `sphflume check` says so.)
+inline double absorberGaugeOffset(double h) { return 2.0 * h; }
+inline double absorberLeakTime(double period) { return 10.0 * period; }
+
 class PistonAbsorber {
  public:
   // faceAtRest: x of the paddle's wet face at rest; gaugeOffset: how far in front of the face
@@ -65,8 +72,6 @@ class PistonAbsorber {
 
   const AbsorberState& state() const { return state_; }
   void restore(const AbsorberState& s) { state_ = s; }
-  double leakTime() const { return leakTime_; }
-  double gaugeOffset() const { return offset_; }
 
  private:
   double targetWave(double phase) const;  // the target wave's level at phase omega t - k x
@@ -79,8 +84,7 @@ class PistonAbsorber {
   double sampleInterval_;
   std::vector<double> evanescent_;      // per paddle harmonic: its near field at the gauge (inPhase minus the progressive part)
   PaddleTransfer correctionTransfer_;   // the correction's own level at the gauge, at omega
-  std::vector<double> waveTable_;       // the stream-function wave's level over one period (theories that make one)
-  double boundSecond_ = 0.0;            // Stokes' bound second harmonic (theory order 2)
+  std::vector<double> targetHarmonics_;  // the target wave's level: cosine amplitudes of its harmonics, crest at phase 0
   AbsorberState state_;
 };
 

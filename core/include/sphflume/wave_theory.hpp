@@ -87,10 +87,10 @@ struct PistonWave {
   double stroke() const;  // S = 2 |first harmonic| (Biesel's H / F(kd) for the Biesel theories), m
   double reach() const;   // the largest |X(t)| once ramped in, m
   double envelope(double t) const;  // 0 .. 1, the ramps
-  double displacement(double t) const;
-  // X(t) of the n-th harmonic alone (n from 1), without the envelope, and its time derivative.
+  double displacement(double t) const;  // envelope(t) x steady(t)
+  double steady(double t) const;        // X(t) once ramped in: the sum of the harmonics, no envelope
+  // X(t) of the n-th harmonic alone (n from 1), without the envelope.
   double harmonicDisplacement(size_t n, double t) const;
-  double harmonicVelocity(size_t n, double t) const;
 };
 
 }  // namespace sph
